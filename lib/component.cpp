@@ -89,6 +89,10 @@ ThermalPort Component::optional_heat_port(const std::string& name, double defaul
   return physical_port<ThermalPort>(name, PortKind::Thermal, "K", 300.0, std::nullopt, true, default_T_K);
 }
 
+TranslationalPort Component::translational_port(const std::string& name, std::optional<double> start_v) {
+  return physical_port<TranslationalPort>(name, PortKind::Translational, "m/s", 1.0, start_v, false, 0.0);
+}
+
 SignalInput Component::signal_input(const std::string& name, const std::string& unit, double nominal) {
   if (find_port(name) != nullptr) throw ModelError(fmt::format("component '{}': port '{}' declared twice", name_, name));
   PortInfo info;
@@ -146,6 +150,13 @@ void Component::rigid(const RotaryPort& a, const RotaryPort& b) {
 }
 
 void Component::kinematic_ratio(const RotaryPort& a, const RotaryPort& b, double ratio) {
+  if (!std::isfinite(ratio) || ratio == 0.0)
+    throw ModelError(fmt::format("component '{}': kinematic ratio must be finite and non-zero (got {})", name_, ratio));
+  model_->couple_kinematically(ports_.at(static_cast<std::size_t>(a.index)).global_id,
+                               ports_.at(static_cast<std::size_t>(b.index)).global_id, ratio, name_);
+}
+
+void Component::kinematic_ratio(const TranslationalPort& a, const RotaryPort& b, double ratio) {
   if (!std::isfinite(ratio) || ratio == 0.0)
     throw ModelError(fmt::format("component '{}': kinematic ratio must be finite and non-zero (got {})", name_, ratio));
   model_->couple_kinematically(ports_.at(static_cast<std::size_t>(a.index)).global_id,

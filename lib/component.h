@@ -152,6 +152,8 @@ class Component {
   // A heat port. Optional ports left unconnected dissipate into an implicit fixed temperature.
   ThermalPort thermal_port(const std::string& name, std::optional<double> start_T = std::nullopt);
   ThermalPort optional_heat_port(const std::string& name, double default_T_K = 293.15);
+  // A translational flange: velocity v [m/s] across, force [N] through.
+  TranslationalPort translational_port(const std::string& name, std::optional<double> start_v = std::nullopt);
   SignalInput signal_input(const std::string& name, const std::string& unit, double nominal = 1.0);
   // A signal output owns an unknown and one equation row. Algebraic outputs write r.output(out, value);
   // a differential output (a filter state) writes its own equation into r[out].
@@ -164,6 +166,8 @@ class Component {
   // A fixed kinematic ratio w_a = ratio * w_b (ideal gear, gear mesh): the model merges the two shafts into
   // one kinematic cluster with one speed unknown, so rigid couplings never raise the DAE index.
   void kinematic_ratio(const RotaryPort& a, const RotaryPort& b, double ratio);
+  // Rolling without slip, v = ratio * w (a rigid wheel of radius `ratio` [m]): one cluster unknown as above.
+  void kinematic_ratio(const TranslationalPort& a, const RotaryPort& b, double ratio);
 
  private:
   template <class P>

@@ -48,6 +48,7 @@ struct LocalResidual {
   // Flow into the component at a physical port (added to the node balance).
   S& flow(const RotaryPort& port) { return r[port.row]; }
   S& flow(const ThermalPort& port) { return r[port.row]; }
+  S& flow(const TranslationalPort& port) { return r[port.row]; }
   // The equation row a signal output owns (for outputs with their own dynamics).
   S& operator[](const SignalOutput& out) { return r[out.row]; }
   // Output equation: y_out - value = 0.

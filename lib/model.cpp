@@ -14,8 +14,12 @@
 namespace edrive {
 
 namespace {
-const char* across_symbol(PortKind k) { return k == PortKind::Thermal ? "T" : "w"; }
-const char* balance_name(PortKind k) { return k == PortKind::Thermal ? "heat-flow balance" : "torque balance"; }
+const char* across_symbol(PortKind k) {
+  return k == PortKind::Thermal ? "T" : k == PortKind::Translational ? "v" : "w";
+}
+const char* balance_name(PortKind k) {
+  return k == PortKind::Thermal ? "heat-flow balance" : k == PortKind::Translational ? "force balance" : "torque balance";
+}
 }  // namespace
 
 Model::Model(std::string name) : System(this, std::move(name)) {}
@@ -61,7 +65,8 @@ void Model::union_ports(int a, int b) {
   if (ra != rb) uf_parent_[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
   // Ports of one node also share one across unknown.
   const auto& [oc, oi] = port_table_[static_cast<std::size_t>(a)];
-  if (oc->port(oi).kind == PortKind::Rotary) couple_kinematically(a, b, 1.0, "connection");
+  const PortKind kind = oc->port(oi).kind;
+  if (kind == PortKind::Rotary || kind == PortKind::Translational) couple_kinematically(a, b, 1.0, "connection");
   else {
     const auto ka = kin_find(a).first, kb = kin_find(b).first;
     if (ka != kb) kin_parent_[static_cast<std::size_t>(std::max(ka, kb))] = std::min(ka, kb);
@@ -210,7 +215,7 @@ void Model::build_nodes_and_indices() {
   for (int g = 0; g < n_ports; ++g) {
     const auto& [pc, pi] = port_table_[static_cast<std::size_t>(g)];
     const PortInfo& p = pc->port(pi);
-    if (p.kind != PortKind::Rotary && p.kind != PortKind::Thermal) continue;
+    if (p.kind != PortKind::Rotary && p.kind != PortKind::Thermal && p.kind != PortKind::Translational) continue;
     int& np = named_port[static_cast<std::size_t>(kin_find(g).first)];
     if (np < 0) np = g;
     const auto& [nc, ni] = port_table_[static_cast<std::size_t>(np)];

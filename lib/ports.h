@@ -9,7 +9,7 @@ namespace edrive {
 
 class Component;
 
-enum class PortKind { Rotary, Thermal, SignalInput, SignalOutput };
+enum class PortKind { Rotary, Thermal, Translational, SignalInput, SignalOutput };
 
 namespace detail {
 struct PortHandle {
@@ -25,6 +25,8 @@ struct PortHandle {
 struct RotaryPort : detail::PortHandle {};
 // Heat port: temperature T [K] across, heat flow [W] through.
 struct ThermalPort : detail::PortHandle {};
+// Translational flange (vehicle body, tyre contact): velocity v [m/s] across, force [N] through.
+struct TranslationalPort : detail::PortHandle {};
 // Causal real signal read by the owning component.
 struct SignalInput : detail::PortHandle {};
 // Causal real signal written by the owning component (owns an algebraic unknown and its equation).
@@ -47,6 +49,8 @@ template <>
 inline constexpr bool is_physical_port_v<RotaryPort> = true;
 template <>
 inline constexpr bool is_physical_port_v<ThermalPort> = true;
+template <>
+inline constexpr bool is_physical_port_v<TranslationalPort> = true;
 
 template <class P>
 concept PhysicalPort = is_physical_port_v<P>;

@@ -12,6 +12,7 @@ const char* kind_name(PortKind k) {
   switch (k) {
     case PortKind::Rotary: return "rotary";
     case PortKind::Thermal: return "thermal";
+    case PortKind::Translational: return "translational";
     case PortKind::SignalInput: return "signal input";
     case PortKind::SignalOutput: return "signal output";
   }
@@ -63,7 +64,7 @@ void System::connect(const std::string& a, const std::string& b) {
   const detail::PortHandle pb = resolve(b);
   const PortKind ka = pa.owner->port(pa.index).kind;
   const PortKind kb = pb.owner->port(pb.index).kind;
-  if ((ka == PortKind::Rotary || ka == PortKind::Thermal) && ka == kb) {
+  if ((ka == PortKind::Rotary || ka == PortKind::Thermal || ka == PortKind::Translational) && ka == kb) {
     connect_physical(pa, pb);
     return;
   }

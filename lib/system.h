@@ -30,7 +30,8 @@ class System {
   template <class T = Subsystem, class... Args>
   T& add_subsystem(const std::string& name, Args&&... args);
 
-  // Physical connection: same port kind only (RotaryPort with RotaryPort, ThermalPort with ThermalPort).
+  // Physical connection: same port kind only (RotaryPort with RotaryPort, ThermalPort with ThermalPort,
+  // TranslationalPort with TranslationalPort).
   template <PhysicalPort P>
   void connect(const P& a, const P& b) {
     connect_physical(a, b);

@@ -1,15 +1,51 @@
 #include "components/thermal/thermal_capacity.h"
 
+#include <fmt/format.h>
+
 #include "lib/error.h"
-#include "lib/registry.h"
 #include "lib/model.h"
+#include "lib/registry.h"
 
 namespace edrive {
 
+double stored_heat_linear_cp(double C_ref_J_per_K, double a_cp_per_K, double T_ref_K, double T0_K, double T1_K) {
+  return C_ref_J_per_K * (T1_K - T0_K) * (1.0 + a_cp_per_K * (0.5 * (T0_K + T1_K) - T_ref_K));
+}
+
 ThermalCapacity::ThermalCapacity(const ComponentContext& ctx, double C_J_per_K, double T_start_K) : Element(ctx) {
   C_ = parameter("C", "J/K", C_J_per_K, Range::positive(), "heat capacity");
-  if (!(T_start_K > 0.0)) throw ModelError("component '" + name() + "': start temperature must be > 0 K");
+  declare_common(T_start_K);
+}
+
+ThermalCapacity::ThermalCapacity(const ComponentContext& ctx, const LinearSpecificHeat& mass, double T_start_K)
+    : Element(ctx), linear_cp_(true) {
+  m_ = parameter("m", "kg", mass.m_kg, Range::positive(), "mass");
+  c_p0_ = parameter("c_p0", "J/(kg.K)", mass.c_p0_J_per_kgK, Range::positive(), "specific heat at T_ref");
+  a_cp_ = parameter("a_cp", "1/K", mass.a_cp_per_K, Range::closed(-0.01, 0.01),
+                    "relative slope of c_p: c_p = c_p0 (1 + a_cp (T - T_ref))");
+  T_ref_ = parameter("T_ref", "K", mass.T_ref_K, Range::positive(), "reference temperature of c_p0");
+  declare_common(T_start_K);
+}
+
+void ThermalCapacity::declare_common(double T_start_K) {
+  // diagnosis.md catalogue "extra_mass": missing thermal mass, C (1 + beta).
+  extra_mass_ = parameter("effect.extra_mass", "1", 0.0, Range::closed(-0.5, 2.0), "missing thermal mass: C (1 + beta)");
+  if (!(T_start_K > 0.0)) throw ModelError(fmt::format("component '{}': start temperature must be > 0 K", name()));
   port = thermal_port("port", T_start_K);
+}
+
+double ThermalCapacity::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
+
+double ThermalCapacity::heat_capacity(double T_K) const {
+  const double k = 1.0 + param(extra_mass_);
+  if (!linear_cp_) return param(C_) * k;
+  return param(m_) * param(c_p0_) * (1.0 + param(a_cp_) * (T_K - param(T_ref_))) * k;
+}
+
+double ThermalCapacity::stored_heat_change(double T0_K, double T1_K) const {
+  const double k = 1.0 + param(extra_mass_);
+  if (!linear_cp_) return param(C_) * k * (T1_K - T0_K);
+  return stored_heat_linear_cp(param(m_) * param(c_p0_) * k, param(a_cp_), param(T_ref_), T0_K, T1_K);
 }
 
 std::string ThermalCapacity::type_name() const { return "ThermalCapacity"; }
@@ -19,3 +55,10 @@ std::string ThermalCapacity::type_name() const { return "ThermalCapacity"; }
 EDRIVE_REGISTER_COMPONENT(ThermalCapacity, [](edrive::System& s) -> edrive::Component& {
   return s.add<edrive::ThermalCapacity>("cap", 450.0, 313.15);
 })
+namespace {
+// eRAD2450 steel parts, 20 kg (erad2450.md "Thermal model"), with an illustrative c_p = 460 J/(kg K), slope 1e-3 1/K.
+const bool edrive_registered_ThermalCapacityLinearCp = edrive::ComponentRegistry::instance().add(
+    {"ThermalCapacityLinearCp", [](edrive::System& s) -> edrive::Component& {
+       return s.add<edrive::ThermalCapacity>("cap_cp", edrive::LinearSpecificHeat{20.0, 460.0, 1e-3, 313.15}, 313.15);
+     }});
+}  // namespace

@@ -156,4 +156,29 @@ PlotResult plot_loss_shares(const std::vector<MapPoint>& points, const std::stri
   return out;
 }
 
+PlotResult plot_traces(const std::string& data_file, const std::vector<std::pair<int, std::string>>& series,
+                       const std::string& dir, const std::string& base, const std::string& title,
+                       const std::string& y_label) {
+  PlotResult out;
+  std::filesystem::create_directories(dir);
+  const std::string script = dir + "/" + base + ".gp";
+  {
+    std::ofstream f(script);
+    std::string plot;
+    for (const auto& [col, legend] : series)
+      plot += fmt::format("{}'{}' using 1:{} with lines lw 2 title '{}'", plot.empty() ? "" : ", ", data_file, col, legend);
+    for (const char* term : {"pngcairo size 1000,560", "svg size 1000,560"}) {
+      const std::string ext = std::string(term).substr(0, 3) == "png" ? "png" : "svg";
+      f << fmt::format("set terminal {}\nset output '{}/{}.{}'\n", term, dir, base, ext);
+      f << fmt::format("set title '{}'\nset xlabel 'time [s]'\nset ylabel '{}'\nset grid\nset key outside right\n", title, y_label);
+      f << "plot " << plot << "\n";
+    }
+  }
+  if (run_gnuplot(script, out)) {
+    out.files.push_back(dir + "/" + base + ".png");
+    out.files.push_back(dir + "/" + base + ".svg");
+  }
+  return out;
+}
+
 }  // namespace edrive::analysis

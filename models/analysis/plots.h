@@ -24,6 +24,12 @@ PlotResult plot_deviation_maps(const Comparison& c, const std::string& dir, cons
 // Loss shares by class (mesh, churning, bearings, seals) per temperature and mode: <dir>/loss_shares.png/svg
 PlotResult plot_loss_shares(const std::vector<MapPoint>& points, const std::string& dir);
 
+// Time traces: columns of a whitespace-separated data file written by the caller (column 1 = time [s]) as lines,
+// one per entry of `series` ({column number, legend}); <dir>/<base>.png/svg.
+PlotResult plot_traces(const std::string& data_file, const std::vector<std::pair<int, std::string>>& series,
+                       const std::string& dir, const std::string& base, const std::string& title,
+                       const std::string& y_label);
+
 // Loss class of a breakdown column ("loss_mesh_stage1_W" -> "mesh", "loss_bearing_B12_W" -> "bearings").
 std::string loss_class_of(const std::string& column);
 

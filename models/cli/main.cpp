@@ -13,6 +13,7 @@
 #include "models/cli/bench_commands.h"
 #include "models/cli/diagnose_command.h"
 #include "models/cli/example_command.h"
+#include "models/cli/thermal_command.h"
 #include "models/examples/torsional_chain.h"
 #include "solver/transient_solver.h"
 
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
   auto run_bench_command = edrive::cli::add_bench_commands(app);
   edrive::cli::add_example_command(app);
   auto run_diagnose_command = edrive::cli::add_diagnose_commands(app);
+  auto run_thermal_command = edrive::cli::add_thermal_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -101,6 +103,8 @@ int main(int argc, char** argv) {
     if (rc >= 0) return rc;
     const int rc2 = run_diagnose_command();
     if (rc2 >= 0) return rc2;
+    const int rc3 = run_thermal_command();
+    if (rc3 >= 0) return rc3;
   } catch (const edrive::Error& e) {
     std::cerr << "edrive: error: " << e.what() << "\n";
     return 1;

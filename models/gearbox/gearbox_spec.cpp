@@ -225,6 +225,28 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
     c.comment = n.string_or("comment", "");
     g.churning = c;
   }
+  if (root.has("thermal")) {
+    const json::Node n = root.child("thermal");
+    ThermalSpec t;
+    const json::Node steel = n.child("steel"), housing = n.child("housing"), oil = n.child("oil");
+    t.steel_mass_kg = steel.number("mass_kg", 0.0, 1e5, true);
+    t.steel_cp_J_per_kgK = steel.number_or("c_p_J_per_kgK", 460.0, 0.0, 1e5, true);
+    t.steel_area_m2 = steel.number("area_m2", 0.0, 1e3, true);
+    t.steel_to_oil_W_per_m2K = steel.number("alpha_to_oil_W_per_m2K", 0.0, 1e5, true);
+    t.housing_mass_kg = housing.number("mass_kg", 0.0, 1e5, true);
+    t.housing_cp_J_per_kgK = housing.number_or("c_p_J_per_kgK", 896.0, 0.0, 1e5, true);
+    t.housing_area_m2 = housing.number("area_m2", 0.0, 1e3, true);
+    t.housing_to_ambient_W_per_m2K = housing.number("alpha_to_ambient_W_per_m2K", 0.0, 1e5, true);
+    t.housing_emissivity = housing.number_or("emissivity", 0.0, 0.0, 1.0);
+    t.oil_volume_l = oil.number("volume_l", 0.0, 1e3, true);
+    t.oil_fill_temp_C = oil.number_or("fill_temp_C", 15.0, -40.0, 150.0);
+    t.oil_cp_J_per_kgK = oil.number_or("c_p_J_per_kgK", 1991.0, 0.0, 1e5, true);
+    t.oil_area_m2 = oil.number("area_to_housing_m2", 0.0, 1e3, true);
+    t.oil_to_housing_W_per_m2K = oil.number("alpha_to_housing_W_per_m2K", 0.0, 1e5, true);
+    t.losses_into = n.one_of_or("losses_into", {"steel", "oil"}, "steel");
+    t.comment = n.string_or("comment", "");
+    g.thermal = t;
+  }
   if (root.has("effects")) {
     const json::Node fx = root.child("effects");
     for (auto it = fx.raw().begin(); it != fx.raw().end(); ++it) {

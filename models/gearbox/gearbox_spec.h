@@ -82,6 +82,20 @@ struct ChurningSpec {
   std::string comment;
 };
 
+// The lumped thermal model of the gearbox (erad2450.md "Thermal model"): losses heat the steel parts; steel ->
+// oil, oil -> housing, housing -> ambient air by convection (conduction steel -> housing neglected).
+struct ThermalSpec {
+  double steel_mass_kg = 20.0, steel_cp_J_per_kgK = 460.0;
+  double steel_area_m2 = 0.75, steel_to_oil_W_per_m2K = 320.0;
+  double housing_mass_kg = 11.0, housing_cp_J_per_kgK = 896.0;
+  double housing_area_m2 = 0.6, housing_to_ambient_W_per_m2K = 30.0;
+  double oil_volume_l = 1.2, oil_fill_temp_C = 15.0, oil_cp_J_per_kgK = 1991.0;
+  double oil_area_m2 = 0.6, oil_to_housing_W_per_m2K = 300.0;
+  double housing_emissivity = 0.0;  // 0: no radiation modelled (the reference model has none)
+  std::string losses_into = "steel";  // steel | oil: the node every loss heat port is joined to
+  std::string comment;
+};
+
 struct Assumption {
   std::string field;
   std::string comment;
@@ -103,6 +117,7 @@ struct GearboxSpec {
   std::string input_shaft, output_shaft;
   std::string oil;  // lubricant id of the gearbox oil (gears, churning)
   std::vector<Assumption> assumptions;
+  std::optional<ThermalSpec> thermal;     // the lumped thermal network, if the data file has one
   std::map<std::string, double> effects;  // diagnosis effects switched on (id -> beta), applied by the builder
 
   const GearSpec& gear(const std::string& id) const;
