@@ -1,0 +1,95 @@
+// Driver: PI speed tracking with anticipation (feed-forward), accelerate and brake commands in 0..1 through a
+// first-order lag each, the accelerate command cut when braking (erad2450.md "Full vehicle": "PI speed
+// controller with feed-forward; proportional gains 2 (accelerate) and 0.3 (brake); acceleration command 0..1
+// scales the machine's max torque; a first-order lag on the command against drive-line oscillation; the
+// accelerate command is cut when braking exceeds 1e-4").
+// Signed command c (c > 0 accelerate, c < 0 brake), e = v_ref - v [m/s]:
+//   feed-forward F_ff = m_eff a_ref + F_road(v_ref),  F_road = f_R m g tanh(v/v_eps) + 0.5 rho c_d A v |v|
+//                c_ff = F_ff / F_env(v) if F_ff >= 0 (F_env = min(F_drive_max, P_drive_max / |v|)),
+//                       F_ff / F_brake_max otherwise
+//   PI           c0 = c_ff + x_i;  c = c0 + K_acc e if that is >= 0; else c0 + K_brk e if that is <= 0; else 0
+//                (the gain of the side the command is on; continuous, with a dead band between the sides)
+//   integrator   dx_i/dt = K_i e + (sat(c) - c) / T_aw     (back-calculation anti-windup), sat = clamp(-1, 1)
+//   lags         T_f dA/dt + A = max(sat(c), 0),   T_f dB/dt + B = max(-sat(c), 0)
+//   outputs      brake = B,  accelerate = A clamp(1 - B / b_cut, 0, 1)  (= 0 once B >= b_cut = 1e-4)
+// K_acc, K_brk are in command per (m/s), K_i in command per m. a_ref (anticipation) is supplied by the
+// caller, e.g. the cycle's dv_ref/dt or a look-ahead difference. See docs/components/vehicle.md.
+#pragma once
+
+#include "lib/component.h"
+#include "lib/scalar_math.h"
+
+namespace edrive {
+
+struct DriverSpec {
+  // Gains: erad2450.md (2 accelerate, 0.3 brake, command per m/s); K_i, T_aw, T_f: assumptions.
+  double K_acc = 2.0;
+  double K_brk = 0.3;
+  double K_i = 0.2;
+  double T_aw_s = 0.1;
+  double T_f_s = 0.05;
+  double b_cut = 1e-4;  // erad2450.md
+  // Feed-forward vehicle data (erad2450.md "Full vehicle"). m_eff = m + 4 J_w / r^2 + J_rotor i^2 / r^2
+  // = 2500 + 4 * 1.8 / 0.336^2 + 0.072 * 8.895^2 / 0.336^2 = 2500 + 63.8 + 50.5 = 2614.2 kg.
+  double m_eff_kg = 2614.2;
+  double m_kg = 2500.0;
+  double g_m_s2 = 9.81;
+  double f_R0 = 0.007;
+  double f_R1 = 0.002;
+  double c_d = 0.35;
+  double A_m2 = 2.65;
+  double rho_kg_m3 = 1.18;
+  double v_eps_m_s = 0.01;
+  // F_drive_max = T_max i / r = 626 * 8.895 / 0.336 = 16 572.2 N; P_drive_max = 245 kW (lossless drive line);
+  // F_brake_max = m g mu = 24 525 N.
+  double F_drive_max_N = 626.0 * 8.895 / 0.336;
+  double P_drive_max_W = 245e3;
+  double F_brake_max_N = 24525.0;
+};
+
+class Driver final : public Element<Driver> {
+ public:
+  explicit Driver(const ComponentContext& ctx, const DriverSpec& spec = {});
+  std::string type_name() const override;
+
+  SignalInput v_ref;        // target speed [m/s]
+  SignalInput a_ref;        // target acceleration (anticipation) [m/s2]
+  SignalInput v;            // actual speed [m/s]
+  SignalOutput accelerate;  // [1], 0..1
+  SignalOutput brake;       // [1], 0..1
+  VarRef x_i, A, B;         // integrator, accelerate and brake lag states [1]
+
+  template <class S>
+  void residual(const LocalView<S>& lv, LocalResidual<S>& r) const {
+    using namespace smath;
+    const S& vr = lv(v_ref);
+    const S& vv = lv(v);
+    const S sgn = tanh(vr / lv(v_eps_));
+    const S f_R = lv(f_R0_) + lv(f_R1_) * vr * sgn / (100.0 / 3.6);
+    const S f_road = f_R * lv(m_) * lv(g_) * sgn + 0.5 * lv(rho_) * lv(c_d_) * lv(A_) * vr * vr * sgn;
+    const S f_ff = lv(m_eff_) * lv(a_ref) + f_road;
+    const S av = abs(vv);
+    const S f_env = lv(F_drive_max_) * av <= lv(P_drive_max_) ? S(lv(F_drive_max_)) : S(lv(P_drive_max_) / av);
+    const S c_ff = f_ff >= 0.0 ? S(f_ff / f_env) : S(f_ff / lv(F_brake_max_));
+    const S e = vr - vv;
+    const S c0 = c_ff + lv(x_i);
+    const S c_a = c0 + lv(K_acc_) * e;
+    const S c_b = c0 + lv(K_brk_) * e;
+    const S c = c_a >= 0.0 ? c_a : (c_b <= 0.0 ? c_b : S(0.0));
+    const S c_sat = c > 1.0 ? S(1.0) : (c < -1.0 ? S(-1.0) : c);
+    r[integrator_] = lv.der(x_i) - lv(K_i_) * e - (c_sat - c) / lv(T_aw_);
+    r[lag_a_] = lv(T_f_) * lv.der(A) + lv(A) - (c_sat > 0.0 ? c_sat : S(0.0));
+    r[lag_b_] = lv(T_f_) * lv.der(B) + lv(B) - (c_sat < 0.0 ? S(-c_sat) : S(0.0));
+    const S cut_arg = 1.0 - lv(B) / lv(b_cut_);
+    const S cut = cut_arg > 1.0 ? S(1.0) : (cut_arg < 0.0 ? S(0.0) : cut_arg);
+    r.output(accelerate, lv(A) * cut);
+    r.output(brake, lv(B));
+  }
+
+ private:
+  ParamRef K_acc_, K_brk_, K_i_, T_aw_, T_f_, b_cut_, m_eff_, m_, g_, f_R0_, f_R1_, c_d_, A_, rho_, v_eps_,
+      F_drive_max_, P_drive_max_, F_brake_max_;
+  EqRef integrator_, lag_a_, lag_b_;
+};
+
+}  // namespace edrive
