@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <idas/idas.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -19,11 +21,48 @@ namespace edrive {
 
 namespace {
 
+// Forward sensitivities: the pieces of the exact sensitivity residual F_y s + F_y' s' + F_p, cached per state.
+// IDAS asks for all Ns residuals in one call, and in the staggered corrector several times at the same
+// (t, y, y'), so F_y, F_y' (CSC data on the fixed Jacobian pattern) and dF/dp_j are evaluated once per state.
+// IDAS's own parameter array p is not used (IDASetSensParams gets p = NULL): our residual derivative is exact
+// from dual numbers, there is no difference quotient that would perturb p. The model reads its parameters
+// from its ParameterSet; pbar only scales the sensitivity tolerances (see SensitivityOptions).
+struct SensitivityData {
+  // F_y' = (J(cj = c) - J(cj = 0)) / c. A large power of two keeps the cancellation against F_y small where
+  // both are non-zero in one entry (relative error ~ eps (1 + |F_y| / (c |F_y'|))); division by 2^k is exact.
+  static constexpr double kCj = 1048576.0;  // 2^20
+
+  std::vector<int> params;  // global parameter indices
+  int n = 0;
+  bool valid = false;
+  double t = 0.0;
+  std::vector<double> y, yp;      // state of the cached values
+  std::vector<double> Fy, Fyp;    // CSC data (jacobian_pattern())
+  std::vector<double> Fp;         // Ns x n, dF/dp_j
+  long calls = 0, evaluations = 0;
+
+  void update(const Model& model, double tt, const double* yy, const double* yyp) {
+    const auto nn = static_cast<std::size_t>(n);
+    if (valid && tt == t && std::equal(yy, yy + nn, y.begin()) && std::equal(yyp, yyp + nn, yp.begin())) return;
+    valid = false;
+    model.jacobian(tt, yy, yyp, 0.0, Fy.data());
+    model.jacobian(tt, yy, yyp, kCj, Fyp.data());
+    for (std::size_t k = 0; k < Fy.size(); ++k) Fyp[k] = (Fyp[k] - Fy[k]) / kCj;
+    for (std::size_t j = 0; j < params.size(); ++j) model.residual_param_derivative(tt, yy, yyp, params[j], Fp.data() + j * nn);
+    t = tt;
+    y.assign(yy, yy + nn);
+    yp.assign(yyp, yyp + nn);
+    valid = true;
+    ++evaluations;
+  }
+};
+
 struct Callbacks {
   const Model* model = nullptr;
   std::exception_ptr error;
   std::string ida_message;
   std::vector<double> F;
+  SensitivityData* sens = nullptr;  // null: no sensitivities
 };
 
 int residual_cb(realtype t, N_Vector y, N_Vector yp, N_Vector rr, void* user) {
@@ -61,6 +100,39 @@ int jacobian_cb(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/
   }
 }
 
+// resS_j = F_y s_j + F_y' s_j' + dF/dp_j for all j.
+int sens_residual_cb(int Ns, realtype t, N_Vector y, N_Vector yp, N_Vector /*r*/, N_Vector* yS, N_Vector* ypS,
+                     N_Vector* resS, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* cb = static_cast<Callbacks*>(user);
+  try {
+    SensitivityData& sd = *cb->sens;
+    ++sd.calls;
+    sd.update(*cb->model, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
+    const SparsePattern& p = cb->model->jacobian_pattern();
+    const auto n = static_cast<std::size_t>(sd.n);
+    for (int j = 0; j < Ns; ++j) {
+      const double* s = N_VGetArrayPointer(yS[j]);
+      const double* sp = N_VGetArrayPointer(ypS[j]);
+      double* r = N_VGetArrayPointer(resS[j]);
+      std::copy(sd.Fp.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(j) * n),
+                sd.Fp.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(j + 1) * n), r);
+      for (int c = 0; c < p.n_cols; ++c) {
+        const double sc = s[c], spc = sp[c];
+        for (auto k = p.col_ptr[static_cast<std::size_t>(c)]; k < p.col_ptr[static_cast<std::size_t>(c) + 1]; ++k) {
+          const auto kk = static_cast<std::size_t>(k);
+          r[p.row_ind[kk]] += sd.Fy[kk] * sc + sd.Fyp[kk] * spc;
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(r[i])) return 1;  // recoverable
+    }
+    return 0;
+  } catch (...) {
+    cb->error = std::current_exception();
+    return -1;
+  }
+}
+
 int root_cb(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user) {
   auto* cb = static_cast<Callbacks*>(user);
   try {
@@ -86,9 +158,15 @@ struct TransientSolver::Impl {
   SUNMatrix J = nullptr;
   SUNLinearSolver LS = nullptr;
   Callbacks cb;
+  SensitivityData sens;
+  int Ns = 0;
+  N_Vector* yS = nullptr;
+  N_Vector* ypS = nullptr;
 
   ~Impl() {
     if (ida) IDAFree(&ida);
+    if (yS) N_VDestroyVectorArray(yS, Ns);
+    if (ypS) N_VDestroyVectorArray(ypS, Ns);
     if (LS) SUNLinSolFree(LS);
     if (J) SUNMatDestroy(J);
     for (N_Vector v : {y, yp, id, atol})
@@ -112,14 +190,76 @@ std::vector<double> TransientSolver::grid(double t0, double stop, double interva
   return out;
 }
 
+void TransientSolver::enable_sensitivities(std::vector<int> param_indices, SensitivityOptions options) {
+  const ParameterSet& ps = model_.parameters();
+  if (param_indices.empty()) throw ModelError("enable_sensitivities: no parameters given (use disable_sensitivities())");
+  for (std::size_t j = 0; j < param_indices.size(); ++j) {
+    const int p = param_indices[j];
+    if (p < 0 || static_cast<std::size_t>(p) >= ps.size())
+      throw ModelError(fmt::format("enable_sensitivities: parameter index {} (entry {}) is out of range: model '{}' has {} parameters",
+                                   p, j, model_.name(), ps.size()));
+    for (std::size_t k = 0; k < j; ++k)
+      if (param_indices[k] == p)
+        throw ModelError(fmt::format("enable_sensitivities: parameter '{}' is listed twice (entries {} and {})", ps.info(p).name, k, j));
+  }
+  const std::size_t n = static_cast<std::size_t>(model_.size());
+  if (!options.initial.empty()) {
+    if (options.initial.size() != param_indices.size())
+      throw ModelError(fmt::format("enable_sensitivities: {} initial sensitivity vectors for {} parameters", options.initial.size(),
+                                   param_indices.size()));
+    for (std::size_t j = 0; j < param_indices.size(); ++j)
+      if (options.initial[j].size() != n)
+        throw ModelError(fmt::format("enable_sensitivities: initial sensitivity for parameter '{}' has size {}, model has {} unknowns",
+                                     ps.info(param_indices[j]).name, options.initial[j].size(), n));
+  }
+  sens_params_ = std::move(param_indices);
+  sens_options_ = std::move(options);
+}
+
+void TransientSolver::enable_sensitivities(const std::vector<std::string>& param_names, SensitivityOptions options) {
+  const ParameterSet& ps = model_.parameters();
+  std::vector<int> idx;
+  idx.reserve(param_names.size());
+  for (const std::string& name : param_names) {
+    if (!ps.contains(name)) {
+      // Suggest the parameters of the same component (the part before the last '.').
+      const auto dot = name.rfind('.');
+      const std::string prefix = dot == std::string::npos ? std::string() : name.substr(0, dot + 1);
+      std::vector<std::string> close;
+      for (std::size_t i = 0; i < ps.size() && close.size() < 8; ++i) {
+        const std::string& other = ps.info(static_cast<int>(i)).name;
+        if (!prefix.empty() && other.compare(0, prefix.size(), prefix) == 0) close.push_back(other);
+      }
+      throw ModelError(fmt::format("enable_sensitivities: model '{}' has no parameter '{}'{}", model_.name(), name,
+                                   close.empty() ? std::string() : fmt::format(" (parameters of that component: {})", fmt::join(close, ", "))));
+    }
+    idx.push_back(ps.index_of(name));
+  }
+  enable_sensitivities(std::move(idx), std::move(options));
+}
+
+void TransientSolver::disable_sensitivities() {
+  sens_params_.clear();
+  sens_options_ = {};
+  sens_result_ = {};
+}
+
 Result TransientSolver::simulate(double t0, const std::vector<double>& output_times) {
   return simulate(t0, output_times, model_.start_values(), std::vector<double>(static_cast<std::size_t>(model_.size()), 0.0));
 }
 
 namespace {
 
+// IDAGetReturnFlagName allocates its result.
+std::string flag_name(int flag) {
+  char* c = IDAGetReturnFlagName(flag);
+  std::string out = c ? c : fmt::format("flag {}", flag);
+  std::free(c);
+  return out;
+}
+
 void check(int flag, const char* what) {
-  if (flag < 0) throw SolverError(fmt::format("SUNDIALS call {} failed (flag {})", what, flag));
+  if (flag < 0) throw SolverError(fmt::format("SUNDIALS call {} failed: {} (flag {})", what, flag_name(flag), flag));
 }
 
 // Builds the failure message: time, the equation with the largest weighted residual, the variables with the
@@ -131,7 +271,7 @@ std::string describe_failure(const Model& model, void* ida, Callbacks& cb, int f
   N_Vector ycur = nullptr, ypcur = nullptr;
   IDAGetCurrentY(ida, &ycur);
   IDAGetCurrentYp(ida, &ypcur);
-  std::string msg = fmt::format("IDA failed at t = {:.9g} s: {}", t_cur, IDAGetReturnFlagName(flag));
+  std::string msg = fmt::format("IDA failed at t = {:.9g} s: {}", t_cur, flag_name(flag));
   if (!cb.ida_message.empty()) msg += " (" + cb.ida_message + ")";
   if (ycur == nullptr || ypcur == nullptr || n == 0) return msg;
   N_Vector ewt = N_VClone(ycur), ele = N_VClone(ycur);
@@ -219,6 +359,57 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     check(IDASetNoInactiveRootWarn(m.ida), "IDASetNoInactiveRootWarn");
   }
 
+  // Forward sensitivities (opt-in: nothing of this runs without enable_sensitivities()).
+  const int Ns = static_cast<int>(sens_params_.size());
+  const int ism = sens_options_.staggered ? IDA_STAGGERED : IDA_SIMULTANEOUS;
+  if (Ns > 0) {
+    const ParameterSet& ps = model_.parameters();
+    std::vector<std::string> pnames;
+    for (int p : sens_params_) pnames.push_back(ps.info(p).name);
+    std::vector<std::string> unames;
+    for (const auto& u : model_.unknowns()) unames.push_back(u.name);
+    sens_result_ = SensitivityResult(std::move(unames), sens_params_, std::move(pnames));
+    m.sens.params = sens_params_;
+    m.sens.n = n;
+    m.sens.Fy.assign(static_cast<std::size_t>(pat.nnz()), 0.0);
+    m.sens.Fyp.assign(static_cast<std::size_t>(pat.nnz()), 0.0);
+    m.sens.Fp.assign(static_cast<std::size_t>(Ns) * static_cast<std::size_t>(n), 0.0);
+    m.cb.sens = &m.sens;
+    m.Ns = Ns;
+    m.yS = N_VCloneVectorArray(Ns, m.y);
+    m.ypS = N_VCloneVectorArray(Ns, m.y);
+    if (m.yS == nullptr || m.ypS == nullptr) throw SolverError("cannot allocate the sensitivity vectors");
+    for (int j = 0; j < Ns; ++j) {
+      double* s = N_VGetArrayPointer(m.yS[j]);
+      if (sens_options_.initial.empty()) std::fill(s, s + n, 0.0);
+      else std::copy(sens_options_.initial[static_cast<std::size_t>(j)].begin(), sens_options_.initial[static_cast<std::size_t>(j)].end(), s);
+      N_VConst(0.0, m.ypS[j]);
+    }
+    auto check_sens = [&](int flag, const char* what) {
+      if (flag < 0)
+        throw SolverError(fmt::format("{} failed for the sensitivities with respect to {}: {} (flag {}){}", what, fmt::join(sens_result_.parameter_names(), ", "),
+                                      flag_name(flag), flag, m.cb.ida_message.empty() ? std::string() : " (" + m.cb.ida_message + ")"));
+    };
+    // The user data of the sensitivity residual is the one set by IDASetUserData above.
+    check_sens(IDASensInit(m.ida, Ns, ism, sens_residual_cb, m.yS, m.ypS), "IDASensInit");
+    check_sens(IDASensEEtolerances(m.ida), "IDASensEEtolerances");
+    std::vector<double> pbar(static_cast<std::size_t>(Ns));
+    for (int j = 0; j < Ns; ++j) {
+      const double v = std::abs(ps.value(sens_params_[static_cast<std::size_t>(j)]));
+      pbar[static_cast<std::size_t>(j)] = v > 0.0 && std::isfinite(v) ? v : 1.0;
+    }
+    // p = NULL: IDAS's parameter array is not used (exact sensitivity residual); pbar scales the tolerances only.
+    check_sens(IDASetSensParams(m.ida, nullptr, pbar.data(), nullptr), "IDASetSensParams");
+    check_sens(IDASetSensErrCon(m.ida, sens_options_.error_control ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
+  } else {
+    sens_result_ = {};
+  }
+  std::vector<const double*> sens_ptrs(static_cast<std::size_t>(Ns));
+  auto record_sens = [&](double t_rec) {
+    for (int j = 0; j < Ns; ++j) sens_ptrs[static_cast<std::size_t>(j)] = N_VGetArrayPointer(m.yS[j]);
+    sens_result_.append(t_rec, sens_ptrs.data());
+  };
+
   auto rethrow_callback_error = [&]() {
     if (m.cb.error) {
       auto e = m.cb.error;
@@ -233,7 +424,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     const int flag = IDACalcIC(m.ida, IDA_YA_YDP_INIT, tout1);
     rethrow_callback_error();
     if (flag < 0) {
-      std::string msg = fmt::format("consistent initialisation (IDACalcIC) failed at t = {} s: {}", t_from, IDAGetReturnFlagName(flag));
+      std::string msg = fmt::format("consistent initialisation (IDACalcIC) failed at t = {} s: {}", t_from, flag_name(flag));
       if (!m.cb.ida_message.empty()) msg += " (" + m.cb.ida_message + ")";
       std::vector<double> F(static_cast<std::size_t>(n));
       model_.residual(t_from, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), F.data());
@@ -244,6 +435,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       throw SolverError(msg);
     }
     check(IDAGetConsistentIC(m.ida, m.y, m.yp), "IDAGetConsistentIC");
+    if (Ns > 0) check(IDAGetSensConsistentIC(m.ida, m.yS, m.ypS), "IDAGetSensConsistentIC");
   };
 
   calc_ic(t0, t_next_out);
@@ -252,6 +444,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
 
   Result result(model_);
   result.append(t0, N_VGetArrayPointer(m.y));
+  if (Ns > 0) record_sens(t0);
   auto accumulate_stats = [&]() {
     long v = 0;
     IDAGetNumSteps(m.ida, &v); result.stats.steps += v;
@@ -259,6 +452,10 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     IDAGetNumJacEvals(m.ida, &v); result.stats.jacobian_evals += v;
     IDAGetNumNonlinSolvIters(m.ida, &v); result.stats.nonlinear_iters += v;
     IDAGetNumErrTestFails(m.ida, &v); result.stats.error_test_fails += v;
+    if (Ns > 0) {  // IDASensReInit resets these
+      if (IDAGetSensNumErrTestFails(m.ida, &v) >= 0) sens_result_.stats.error_test_fails += v;
+      if (IDAGetSensNumNonlinSolvIters(m.ida, &v) >= 0) sens_result_.stats.nonlinear_iters += v;
+    }
   };
   std::deque<double> recent_events;
   std::vector<int> roots(static_cast<std::size_t>(std::max(nroots, 1)));
@@ -270,6 +467,12 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       if (flag < 0) throw SolverError(describe_failure(model_, m.ida, m.cb, flag, tout));
       if (flag != IDA_ROOT_RETURN) break;
       check(IDAGetRootInfo(m.ida, roots.data()), "IDAGetRootInfo");
+      if (Ns > 0) {
+        // s and s' at the event (before the modes change; they are the start values of the next segment).
+        double t_s = t;
+        check(IDAGetSens(m.ida, &t_s, m.yS), "IDAGetSens");
+        check(IDAGetSensDky(m.ida, t, 1, m.ypS), "IDAGetSensDky");
+      }
       const auto changed = model_.update_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), roots.data());
       ++result.stats.events;
       EventRecord ev;
@@ -288,6 +491,12 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
         }
         accumulate_stats();  // IDAReInit resets SUNDIALS' counters
         check(IDAReInit(m.ida, t, m.y, m.yp), "IDAReInit");
+        if (Ns > 0) {
+          // Continuous s through the event; IDACalcIC makes the algebraic part consistent with the new modes.
+          // The jump of s from dt_event/dp is not included (see enable_sensitivities()).
+          m.sens.valid = false;  // the Jacobian depends on the modes
+          check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
+        }
         calc_ic(t, tout);
         ++result.stats.reinitialisations;
       }
@@ -296,8 +505,17 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
         throw SolverError(fmt::format("more than {} events by t = {} s", options_.max_events, t));
     }
     result.append(tout, N_VGetArrayPointer(m.y));
+    if (Ns > 0) {
+      double t_s = tout;
+      check(IDAGetSens(m.ida, &t_s, m.yS), "IDAGetSens");
+      record_sens(tout);
+    }
   }
   accumulate_stats();
+  if (Ns > 0) {
+    sens_result_.stats.residual_calls = m.sens.calls;
+    sens_result_.stats.jacobian_evaluations = m.sens.evaluations;
+  }
   return result;
 }
 

@@ -1,13 +1,17 @@
 // Transient solver: SUNDIALS IDAS with the KLU sparse direct solver and the model's exact Jacobian.
 // Consistent initialisation (IDASetId + IDACalcIC), root finding for mode events with re-initialisation,
 // a chattering guard, output at requested times into a Result.
+// Optional forward parameter sensitivities s_j = dy/dp_j (IDAS, exact sensitivity residual), see
+// enable_sensitivities().
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lib/model.h"
 #include "lib/result.h"
+#include "solver/sensitivity_result.h"
 
 namespace edrive {
 
@@ -24,6 +28,26 @@ struct TransientOptions {
   int max_events = 100000;
 };
 
+// Forward sensitivities (opt-in, TransientSolver::enable_sensitivities).
+struct SensitivityOptions {
+  // Include the sensitivities in IDAS's local error test (IDASetSensErrCon). Their tolerances are IDAS's
+  // estimated ones (IDASensEEtolerances): rtol as for y and, per unknown, atol_i / pbar_j with pbar_j = |p_j|
+  // (1 if p_j = 0), i.e. the scaled sensitivity p_j dy/dp_j gets the absolute tolerance of y.
+  // Off: only the state controls the step size (cheaper, the sensitivities are less accurate).
+  bool error_control = true;
+  // IDA_STAGGERED (the sensitivity systems are solved after the state has converged in each step, with the
+  // same Jacobian) or IDA_SIMULTANEOUS. Staggered is the robust choice: near an exactly stationary state the
+  // simultaneous corrector was seen to lose accuracy (1e-2 relative on the heated-capacity test at equilibrium).
+  // Known IDAS limitation in both: when the state is exactly stationary (e.g. started at its equilibrium) while
+  // the sensitivities still evolve, IDAS's order selection (driven by the state) stays at order 1 and the
+  // sensitivity error test then forces very small steps (1.5e5 steps instead of ~200 on that test).
+  bool staggered = true;
+  // s_j(t0) = dy0/dp_j per enabled parameter, each of size model.size(), in the order of the parameters given
+  // to enable_sensitivities(). Empty: all zero (no start value depends on a parameter). The differential
+  // components are kept; the algebraic ones (and s_j') are made consistent by IDACalcIC.
+  std::vector<std::vector<double>> initial;
+};
+
 class TransientSolver {
  public:
   explicit TransientSolver(Model& model, TransientOptions options = {});
@@ -37,6 +61,23 @@ class TransientSolver {
   Result simulate(double t0, const std::vector<double>& output_times, std::vector<double> y0,
                   std::vector<double> yp0);
 
+  // Forward parameter sensitivities. After this call every simulate() also integrates s_j = dy/dp_j for the
+  // given parameters (global indices into model.parameters(), or full names) and records them at the output
+  // times: sensitivities(). The sensitivity residual is exact, F_y s_j + F_y' s_j' + dF/dp_j, from the
+  // model's dual-number Jacobian and parameter derivative; the model reads p from its ParameterSet.
+  // Consistent initial sensitivities come from IDACalcIC (when compute_initial_conditions is on, otherwise
+  // `initial` and s_j'(t0) = 0 must be consistent). At a mode event the sensitivities are re-initialised
+  // with the state: continuous s_j, consistent algebraic part. The jumps of s_j caused by the dependence of
+  // the event times on p are NOT included, so sensitivities after an event whose time depends on p_j are
+  // those of the trajectory with the event time held fixed.
+  // Throws ModelError naming the parameter (invalid index, unknown or repeated name) or a wrong `initial`.
+  void enable_sensitivities(std::vector<int> param_indices, SensitivityOptions options = {});
+  void enable_sensitivities(const std::vector<std::string>& param_names, SensitivityOptions options = {});
+  void disable_sensitivities();
+  bool sensitivities_enabled() const { return !sens_params_.empty(); }
+  // Sensitivities of the last run (empty if none were enabled).
+  const SensitivityResult& sensitivities() const { return sens_result_; }
+
   // Initial values after IDACalcIC of the last run.
   const std::vector<double>& consistent_y0() const { return y0_consistent_; }
   const std::vector<double>& consistent_yp0() const { return yp0_consistent_; }
@@ -49,6 +90,9 @@ class TransientSolver {
   Model& model_;
   TransientOptions options_;
   std::vector<double> y0_consistent_, yp0_consistent_;
+  std::vector<int> sens_params_;
+  SensitivityOptions sens_options_;
+  SensitivityResult sens_result_;
 };
 
 }  // namespace edrive

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "components/rotary/speed_sensor.h"
 #include "components/rotary/speed_source.h"
 #include "components/rotary/torque_sensor.h"
 #include "components/rotary/torque_source.h"
@@ -67,6 +68,9 @@ ThermalBench::ThermalBench(const gearbox::GearboxSpec& spec, const GearboxFactor
   }
   model_.connect(motor.flange, parts_.input);
   model_.connect(parts_.output, sensor.flange_a);
+  auto& splash = model_.add<SpeedSensor>("input_speed");
+  model_.connect(parts_.input, splash.flange);
+  model_.connect(splash.w, nodes_.splash_speed);
   model_.connect(sensor.flange_b, load.flange);
 
   // Ambient temperature [K].
@@ -95,8 +99,7 @@ double ThermalBench::stored_heat_J(const double* y) const {
   double U = 0.0;
   for (std::size_t k = 0; k < nodes_.temperature_unknowns.size(); ++k) {
     const auto [col, f] = model_.across(nodes_.temperature_unknowns[k].second);
-    const double C = model_.parameters().value(model_.parameters().index_of(nodes_.capacity_params[k]));
-    U += C * (f * y[col] - T_start_K_);
+    U += nodes_.stored_heat_change[k](T_start_K_, f * y[col]);
   }
   return U;
 }

@@ -70,7 +70,7 @@ class ThermalBench {
   const ThermalNodes& nodes() const { return nodes_; }
   const gearbox::GearboxParts& parts() const { return parts_; }
   const BenchRun& run() const { return run_; }
-  // Heat stored in the capacities relative to the start, at a state [J] (C constant per capacity).
+  // Heat stored in the capacities relative to the start, at a state [J] (each capacity's own law).
   double stored_heat_J(const double* y) const;
   // Start state: every temperature at the start temperature, the shafts at the run's first output speed.
   std::vector<double> initial_state() const;
