@@ -347,6 +347,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   check(IDASetId(m.ida, m.id), "IDASetId");
   check(IDASetMaxNumSteps(m.ida, options_.max_steps), "IDASetMaxNumSteps");
   if (options_.max_step > 0.0) check(IDASetMaxStep(m.ida, options_.max_step), "IDASetMaxStep");
+  if (options_.suppress_algebraic_error_test) check(IDASetSuppressAlg(m.ida, SUNTRUE), "IDASetSuppressAlg");
   const SparsePattern& pat = model_.jacobian_pattern();
   m.J = SUNSparseMatrix(n, n, pat.nnz(), CSC_MAT, m.ctx);
   m.LS = SUNLinSol_KLU(m.y, m.J, m.ctx);

@@ -20,6 +20,11 @@ struct TransientOptions {
   // Absolute tolerance per unit of a variable's nominal scale: atol_i = atol * nominal_i.
   double atol = 1e-8;
   double max_step = 0.0;          // 0: no limit
+  // Leave the algebraic unknowns out of IDAS's local error test (IDASetSuppressAlg). Sound for index-1 DAEs
+  // (the algebraic unknowns follow the differential ones); it lets a run start from an exact rest state whose
+  // algebraic unknowns then grow from zero (e.g. torques behind ramped inputs), where the error test at
+  // t0 would otherwise fail at h ~ 1e-9 on their inconsistent start derivatives.
+  bool suppress_algebraic_error_test = false;
   long max_steps = 500000;        // per output interval
   bool compute_initial_conditions = true;
   // Chattering guard: more than this many events within `chatter_window_s` is an error.

@@ -125,6 +125,7 @@ ThermalRunResult ThermalBench::simulate() {
   const auto t_wall = std::chrono::steady_clock::now();
   model_.reset_modes();
   TransientSolver solver(model_, options_.solver);
+  if (!options_.sensitivity_params.empty()) solver.enable_sensitivities(options_.sensitivity_params);
   ThermalRunResult out;
   out.raw = solver.simulate(run_.time_s.front(), output_times(), initial_state(),
                             std::vector<double>(static_cast<std::size_t>(model_.size()), 0.0));
@@ -165,6 +166,15 @@ ThermalRunResult ThermalBench::simulate() {
   if (options_.energy_meters) {
     out.loss_energy_J = r.final_value(loss_energy_unknown_);
     out.ambient_energy_J = r.final_value(ambient_energy_unknown_);
+  }
+  if (!options_.sensitivity_params.empty()) {
+    out.sensitivities = solver.sensitivities();
+    const auto [col, f] = model_.across(nodes_.temperature_unknowns[1].second);  // the oil node
+    for (std::size_t j = 0; j < options_.sensitivity_params.size(); ++j) {
+      std::vector<double> row(n);
+      for (std::size_t s = 0; s < n; ++s) row[s] = f * out.sensitivities.value(s, static_cast<int>(j), col);
+      out.oil_temp_sensitivity.push_back(std::move(row));
+    }
   }
   const auto& oil = out.temperature("oil");
   out.oil_temp_max_C = *std::max_element(oil.begin(), oil.end());

@@ -19,6 +19,7 @@
 #include "models/gearbox/gearbox_builder.h"
 #include "models/thermal/bench_run.h"
 #include "models/thermal/gearbox_thermal_network.h"
+#include "solver/sensitivity_result.h"
 #include "solver/transient_solver.h"
 
 namespace edrive::thermal {
@@ -28,8 +29,16 @@ struct ThermalBenchOptions {
   double ambient_C = 15.0;    // used when the run has no ambient column
   std::optional<double> start_temp_C;  // default: the measured oil temperature at t0, else the ambient at t0
   double output_interval_s = 0.0;      // 0: the run's own sample times
+  // Forward sensitivities (IDAS) of the run with respect to these parameters (full names), e.g. the
+  // heat-transfer coefficients nodes().alpha_params or an effect; empty: none.
+  std::vector<std::string> sensitivity_params;
   bool energy_meters = true;  // the two integrators (off for steady-state solves: they have no steady state)
-  TransientOptions solver{};
+  // Algebraic unknowns out of the error test: a run may start with the bench at rest (torques grow from 0).
+  TransientOptions solver = [] {
+    TransientOptions o;
+    o.suppress_algebraic_error_test = true;
+    return o;
+  }();
 };
 
 // Everything a run produces.
@@ -52,6 +61,9 @@ struct ThermalRunResult {
   double wall_s = 0.0;
   SolverStats stats;
   Result raw;  // every unknown at the output times
+  SensitivityResult sensitivities;  // when ThermalBenchOptions::sensitivity_params is set
+  // d(oil temperature)/d(parameter) [K per parameter unit] at the output times, one row per sensitivity parameter.
+  std::vector<std::vector<double>> oil_temp_sensitivity;
   const std::vector<double>& temperature(const std::string& node) const;
 };
 
@@ -66,6 +78,9 @@ class ThermalBench {
                const ThermalBenchOptions& options = {});
 
   ThermalRunResult simulate();
+  // Changes a parameter (full name) for the next simulate(), e.g. a heat-transfer coefficient in a fit.
+  void set_parameter(const std::string& name, double value) { model_.parameters().set(name, value); }
+  double parameter(const std::string& name) const { return model_.parameters().value(name); }
   Model& model() { return model_; }
   const ThermalNodes& nodes() const { return nodes_; }
   const gearbox::GearboxParts& parts() const { return parts_; }
