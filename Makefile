@@ -45,6 +45,7 @@ test: build
 bench: build
 	@./$(BUILD)/tests/bench/edrive_bench
 	@./$(BUILD)/tests/bench/edrive_bench_map
+	@./$(BUILD)/tests/bench/edrive_bench_thermal
 
 sanitize: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDRIVE_SANITIZE=ON -DEDRIVE_WERROR=$(WERROR) \
