@@ -1,4 +1,5 @@
 #include "models/cli/bench_commands.h"
+#include "models/cli/thermal_command.h"
 
 #include <chrono>
 #include <filesystem>
@@ -222,7 +223,15 @@ int run_demo(const std::string& dir, std::ostream& os) {
   ca.common.json = dir + "/calibrate.json";
   ca.factors_out = dir + "/factors.json";
   run_calibrate(ca, os);
-  os << "\nFiles: " << dir << "/map.csv (loss map with breakdown), compare.csv, calibrate.json, factors.json, plots/*.png|svg\n";
+  os << "\n-- thermal bench run: the bundled 3400 s warm-up programme (docs/thermal.md)\n";
+  ThermalCommandOptions th;
+  th.model = default_model();
+  th.out = dir + "/thermal_traces.csv";
+  th.json = dir + "/thermal.json";
+  th.plots = dir + "/plots";
+  run_thermal(th, os);
+  os << "\nFiles: " << dir << "/map.csv (loss map with breakdown), compare.csv, calibrate.json, factors.json, thermal_traces.csv,\n"
+        "thermal.json, plots/*.png|svg\n";
   os << "Constant factors fitted and judged on the same 34 points say little about physics. Which physical effect is\n"
         "missing, validated out of sample: `build/edrive diagnose --apply out/erad2450_diagnosed.json` (docs/diagnosis.md).\n";
   return 0;
