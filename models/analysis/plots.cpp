@@ -181,4 +181,33 @@ PlotResult plot_traces(const std::string& data_file, const std::vector<std::pair
   return out;
 }
 
+PlotResult plot_residuals_vs_features(const std::string& data_file, const std::vector<std::pair<int, std::string>>& features,
+                                      int z_before_column, int z_after_column, const std::string& dir, const std::string& base,
+                                      const std::string& title) {
+  PlotResult out;
+  std::filesystem::create_directories(dir);
+  const std::string script = dir + "/" + base + ".gp";
+  const int cols = 3, rows = static_cast<int>((features.size() + 2) / 3);
+  {
+    std::ofstream f(script);
+    for (const char* term : {"pngcairo size 1200,", "svg size 1200,"}) {
+      const std::string ext = std::string(term).substr(0, 3) == "png" ? "png" : "svg";
+      f << fmt::format("set terminal {}{}\nset output '{}/{}.{}'\n", term, 330 * rows, dir, base, ext);
+      f << fmt::format("set termoption noenhanced\nset multiplot layout {},{} title '{}'\nset grid\nset ylabel 'z = (P_meas - P_model) / sigma'\n", rows, cols, title);
+      for (const auto& [col, label] : features) {
+        f << fmt::format("set xlabel '{}'\n", label);
+        f << fmt::format("plot '{0}' using {1}:{2} with points pt 6 ps 1.2 lc rgb '#b2182b' title 'before', "
+                         "'{0}' using {1}:{3} with points pt 7 ps 0.8 lc rgb '#2166ac' title 'after', 0 with lines lc rgb 'black' notitle\n",
+                         data_file, col, z_before_column, z_after_column);
+      }
+      f << "unset multiplot\n";
+    }
+  }
+  if (run_gnuplot(script, out)) {
+    out.files.push_back(dir + "/" + base + ".png");
+    out.files.push_back(dir + "/" + base + ".svg");
+  }
+  return out;
+}
+
 }  // namespace edrive::analysis

@@ -30,6 +30,13 @@ PlotResult plot_traces(const std::string& data_file, const std::vector<std::pair
                        const std::string& dir, const std::string& base, const std::string& title,
                        const std::string& y_label);
 
+// Residual-vs-feature panels (diagnosis.md "The report"): a whitespace data file whose first columns are the
+// features and whose last two columns are the weighted residuals before and after; one panel per feature
+// ({column number, axis label}), z before as open circles, z after as filled dots. <dir>/<base>.png/svg.
+PlotResult plot_residuals_vs_features(const std::string& data_file, const std::vector<std::pair<int, std::string>>& features,
+                                      int z_before_column, int z_after_column, const std::string& dir, const std::string& base,
+                                      const std::string& title);
+
 // Loss class of a breakdown column ("loss_mesh_stage1_W" -> "mesh", "loss_bearing_B12_W" -> "bearings").
 std::string loss_class_of(const std::string& column);
 

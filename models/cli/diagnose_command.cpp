@@ -1,6 +1,7 @@
 #include "models/cli/diagnose_command.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -107,8 +108,25 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   if (!o.plots.empty()) {
     analysis::plot_deviation_maps(as_comparison(m, r.dP_pct), o.plots, "diagnose_before");
     auto p = analysis::plot_deviation_maps(as_comparison(m, r.dP_after_pct), o.plots, "diagnose_after");
+    // Residual vs feature (diagnosis.md "The report"): the features the rank correlations are computed on.
+    const std::string dat = o.plots + "/diagnose_residuals.dat";
+    {
+      std::ofstream f(dat);
+      f << "# ln_n ln_T oil_temp_C viscosity_mm2_s output_power_kW acquisition_order z_before z_after\n";
+      for (std::size_t i = 0; i < r.obs.size(); ++i) {
+        const auto& ob = r.obs[i];
+        f << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {} {:.6g} {:.6g}\n", std::log(ob.output_speed_rpm),
+                         std::log(std::max(ob.output_torque_Nm, 1e-9)), ob.oil_temp_C, ob.viscosity_mm2_s,
+                         ob.output_power_W / 1e3, ob.acquisition_order >= 0 ? ob.acquisition_order : static_cast<int>(i), r.z[i],
+                         r.z_after[i]);
+      }
+    }
+    analysis::plot_residuals_vs_features(dat, {{1, "ln(output speed / rpm)"}, {2, "ln(output torque / N m)"}, {3, "oil temperature [degC]"},
+                                               {4, "viscosity [mm2/s]"}, {5, "output power [kW]"}, {6, "acquisition order"}},
+                                         7, 8, o.plots, "diagnose_residuals_vs_features",
+                                         "Weighted residual before and after the accepted effects");
     if (!p.ok) os << "plots: " << p.message << "\n";
-    else os << "plots: " << o.plots << "/diagnose_before_*.png, diagnose_after_*.png\n";
+    else os << "plots: " << o.plots << "/diagnose_before_*.png, diagnose_after_*.png, diagnose_residuals_vs_features.png\n";
   }
   if (!o.csv.empty()) {
     std::ofstream f(o.csv + ".part");
