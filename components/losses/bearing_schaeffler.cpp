@@ -40,6 +40,9 @@ BearingSchaeffler::BearingSchaeffler(const ComponentContext& ctx, BearingType ty
   fx_F_ref_ = parameter("effect.F_ref", "N", type == BearingType::TaperedRoller || type == BearingType::TaperedRollerPair ? 1000.0 : 0.0,
                         Range::non_negative(), "preload scale of the preload effect (tapered bearings only)");
   fx_T_ref_ = parameter("effect.T_ref", "K", 313.15, Range::positive(), "reference temperature of the preload effect");
+  // Handbook linear expansion coefficients: steel 11.5e-6 1/K, cast aluminium 23e-6 1/K (20-100 degC).
+  fx_alpha_s_ = parameter("effect.alpha_shaft", "1/K", 11.5e-6, Range::positive(), "thermal expansion of the shaft (preload effect)");
+  fx_alpha_h_ = parameter("effect.alpha_housing", "1/K", 23e-6, Range::positive(), "thermal expansion of the housing (preload effect)");
   w_eps_ = parameter("w_eps", "rad/s", spec.w_eps_rad_s, Range::positive(), "zero-speed regularisation width");
   F_eps_ = parameter("F_eps", "N", spec.F_eps_N, Range::positive(), "smoothing width of |F| and of the P_1/P_0 rules");
   low_speed_term_ = parameter("low_speed_term", "(mm2/s.rpm)^(2/3)", spec.low_speed_term, Range::positive(),
@@ -53,6 +56,7 @@ BearingSchaeffler::BearingSchaeffler(const ComponentContext& ctx, BearingType ty
   flange = rotary_port("flange");
   load = load_input("load");
   heat_port = optional_heat_port("heat_port", 313.15);
+  housing_port = optional_heat_port("housing_port", 313.15);
 }
 
 std::string BearingSchaeffler::type_name() const { return "BearingSchaeffler"; }

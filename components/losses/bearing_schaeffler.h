@@ -51,6 +51,10 @@ class BearingSchaeffler final : public Element<BearingSchaeffler> {
   RotaryPort flange;     // the shaft (inner ring)
   LoadInput load;        // load.radial, load.axial [N]; sign irrelevant (magnitudes)
   ThermalPort heat_port; // optional; its temperature sets the lubricant viscosity
+  // Optional temperature probe of the housing bore the outer ring sits in (no heat flows through it): the
+  // preload effect responds to the shaft-housing temperature difference. Unconnected, or joined to the heat
+  // port's node (as on an isothermal bench), the difference is zero.
+  ThermalPort housing_port;
 
   template <class S>
   void residual(const LocalView<S>& v, LocalResidual<S>& r) const {
@@ -72,7 +76,14 @@ class BearingSchaeffler final : public Element<BearingSchaeffler> {
 
     const S F_eps = v(F_eps_);
     const S F_r = v(load.radial) * tanh(v(load.radial) / F_eps);
-    const S F_ax = v(load.axial) + v(fx_preload_) * v(fx_F_ref_) * (T_eval - v(fx_T_ref_)) / 40.0;
+    // Preload change from the radial thermal interference of the rings (steel shaft, aluminium housing):
+    //   dr = r_i a_s (T_s - T_ref) - r_o a_h (T_h - T_ref) = (r_i a_s - r_o a_h) [(T_s - T_ref) + gamma (T_s - T_h)],
+    //   gamma = r_o a_h / (r_i a_s - r_o a_h)   (-1.44 for 55 x 90 mm rings; T_s = heat port, T_h = housing port)
+    // so on an isothermal bench the effect is b F_ref (T - T_ref)/40 K and in a warm-up it also sees T_s - T_h.
+    const S ria = 0.5 * v(d_) * v(fx_alpha_s_), roa = 0.5 * v(D_) * v(fx_alpha_h_);
+    const S gamma = roa / (ria - roa);
+    const S dT_pre = (T_eval - v(fx_T_ref_)) + gamma * (T - S(v(housing_port)));
+    const S F_ax = v(load.axial) + v(fx_preload_) * v(fx_F_ref_) * dT_pre / 40.0;
     const S F_a = F_ax * tanh(F_ax / F_eps);
     const S C0 = type_ == BearingType::DeepGrooveBall ? v(C0_) : S(1.0);
     const S Y = (type_ == BearingType::TaperedRoller || type_ == BearingType::TaperedRollerPair) ? v(Y_) : S(0.0);
@@ -86,6 +97,7 @@ class BearingSchaeffler final : public Element<BearingSchaeffler> {
  private:
   ParamRef loss_scale_;  // calibration factor on the whole friction torque (1 = catalogue model)
   ParamRef fx_f0_, fx_f0_visc_, fx_f1_, fx_preload_, fx_nun_ref_, fx_F_ref_, fx_T_ref_;  // diagnosis effects
+  ParamRef fx_alpha_s_, fx_alpha_h_;  // thermal expansion coefficients of the shaft and the housing (preload effect)
   BearingType type_;
   ParamRef d_, D_, C0_, f0_, f1_, Y_, w_eps_, F_eps_, low_speed_term_, nu_n_eps_, T_min_;
   LubricantParams lube_;

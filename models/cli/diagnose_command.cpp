@@ -15,6 +15,8 @@
 #include "models/analysis/compare.h"
 #include "models/analysis/map_io.h"
 #include "models/analysis/plots.h"
+#include "models/thermal/bench_run.h"
+#include "models/thermal/thermal_diagnosis.h"
 #include "models/diagnose/gearbox_diagnosis.h"
 #include "models/diagnose/synthetic_measurement.h"
 #include "models/gearbox/gearbox_bench.h"
@@ -33,6 +35,9 @@ struct DiagnoseOptions {
   std::string model = std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json";
   std::string measured = std::string(EDRIVE_MODELS_DIR) + "/erad2450/measured_loss_40C.csv";
   std::string json, apply, plots, csv;
+  std::vector<std::string> runs;  // temperature runs: the time-series diagnosis
+  double sigma_K = 0.5;
+  std::vector<std::string> effects;  // time series: candidate ids (default: thermal::default_time_series_effects())
   unsigned seed = 1;
   int folds = 5, bootstrap = 200;
   bool no_refit = false;
@@ -80,7 +85,51 @@ void write_applied(const std::string& model_path, const std::string& out, const 
   analysis::write_json(doc, out);
 }
 
+// `edrive diagnose --runs A.csv,B.csv`: the diagnosis on bench temperature runs (docs/thermal.md).
+int run_time_series_diagnosis(const DiagnoseOptions& o, std::ostream& os) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
+  std::vector<thermal::BenchRun> runs;
+  for (const auto& path : o.runs) runs.push_back(thermal::read_bench_run(path));
+  thermal::TimeSeriesOptions to;
+  to.sigma_K = o.sigma_K;
+  if (!o.effects.empty()) to.effects = o.effects;
+  const thermal::TimeSeriesReport r = thermal::diagnose_runs(spec, runs, to);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  os << fmt::format("edrive diagnose: {} temperature run(s) against {}\n", runs.size(), o.model);
+  os << r.text << fmt::format("(wall time {:.2f} s)\n", wall);
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["runs"] = o.runs;
+    j["sigma_K"] = r.sigma_K;
+    j["rms_before_K"] = r.rms_before_K;
+    j["rms_after_K"] = r.rms_after_K;
+    j["cv_rms_before_K"] = r.cv_rms_before_K;
+    j["cv_rms_after_K"] = r.cv_rms_after_K;
+    j["lag1_autocorrelation_before"] = r.rho1_before;
+    nlohmann::json acc = nlohmann::json::array();
+    for (const auto& a : r.accepted)
+      acc.push_back({{"id", a.id}, {"beta", a.beta}, {"se", a.se}, {"cv_rms_before_K", a.cv_rms_before_K}, {"cv_rms_after_K", a.cv_rms_after_K},
+                     {"delta_bic", a.delta_bic}});
+    j["accepted"] = acc;
+    nlohmann::json scr = nlohmann::json::array();
+    for (const auto& sc : r.screening)
+      scr.push_back({{"rank", sc.rank}, {"id", sc.id}, {"beta", sc.beta}, {"se", sc.se}, {"rms_K", sc.rms_K}, {"cv_rms_K", sc.cv_rms_K},
+                     {"explained_share", sc.explained_share}, {"delta_bic", sc.delta_bic}, {"plausible", sc.plausible}, {"n_eff", sc.n_eff}});
+    j["screening"] = scr;
+    j["confounded_groups"] = r.confounded_groups;
+    j["unexplained"] = r.unexplained;
+    j["heat_transfer_only"] = {{"params", r.heat_transfer_only.params}, {"nominal", r.heat_transfer_only.nominal},
+                               {"fitted", r.heat_transfer_only.fitted}, {"rms_K", r.heat_transfer_only.rms_K},
+                               {"reaches_noise_floor", r.heat_transfer_only.reaches_noise_floor}};
+    j["wall_s"] = wall;
+    analysis::write_json(j, o.json);
+  }
+  return 0;
+}
+
 int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
+  if (!o.runs.empty()) return run_time_series_diagnosis(o, os);
   const auto t0 = std::chrono::steady_clock::now();
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
   gearbox::GearboxBench bench(spec);
@@ -208,6 +257,10 @@ std::function<int()> add_diagnose_commands(CLI::App& app) {
   auto* diag = app.add_subcommand("diagnose", "which physical effect is missing: screening, selection, confounding, refit");
   diag->add_option("--measured", d->measured, "measured map (CSV; sigma_W column optional)")->capture_default_str();
   diag->add_option("--model", d->model, "gearbox data file")->capture_default_str();
+  diag->add_option("--runs", d->runs, "bench temperature runs with a measured oil_temp_C column: the time-series diagnosis")
+      ->delimiter(',');
+  diag->add_option("--sigma-K", d->sigma_K, "time series: noise of the measured oil temperature [K]")->capture_default_str();
+  diag->add_option("--effects", d->effects, "time series: candidate effect ids (default: loss and thermal catalogue)")->delimiter(',');
   diag->add_option("--seed", d->seed, "seed of folds and bootstrap")->capture_default_str();
   diag->add_option("--folds", d->folds, "cross-validation folds")->capture_default_str();
   diag->add_option("--bootstrap", d->bootstrap, "bootstrap resamples")->capture_default_str();

@@ -221,6 +221,7 @@ gearbox::GearboxParts build_erad2450_gearbox(System& scope) {
     auto& br = scope.add<BearingSchaeffler>(name, b.type, spec, *b.lubricant);
     scope.connect(shaft.flange_b, br.flange);
     to_oil(br, br.heat_port, "loss_bearing_" + name + "_W", "bearings");
+    parts.housing_probes.push_back(br.housing_port);
     return br;
   };
   auto& b01 = bearing("B01", kB01, rotor);

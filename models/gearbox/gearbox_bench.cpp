@@ -36,6 +36,7 @@ GearboxBench::GearboxBench(const std::string& name, const std::function<GearboxP
   model_.connect(speed.y, load.w_ref);
   if (!parts_.oil.valid()) throw ModelError("gearbox has no loss component with a heat port");
   model_.connect(oil.port, parts_.oil);
+  for (const auto& probe : parts_.housing_probes) model_.connect(oil.port, probe);  // isothermal bench
   input_ = parts_.input;
   output_ = parts_.output;
   oil_fixed_ = oil.port;

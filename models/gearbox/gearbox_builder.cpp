@@ -145,6 +145,7 @@ GearboxParts build_gearbox(System& scope, const GearboxSpec& g, const BuildOptio
     auto& br = scope.add<BearingSchaeffler>(b.id, bearing_type(b.type), bs, g.lubricants.at(b.lubricant));
     scope.connect(shaft[b.shaft]->flange_b, br.flange);
     join_oil(br.heat_port);
+    parts.housing_probes.push_back(br.housing_port);
     bearing[b.id] = &br;
     parts.losses.push_back({"loss_bearing_" + b.id + "_W", "bearings", br.heat_port});
     parts.class_factor_params["bearings"].push_back(br.name() + ".loss_scale");

@@ -26,6 +26,9 @@ struct GearboxParts {
   RotaryPort output;  // output shaft flange
   ThermalPort oil;    // the common heat node every loss goes to
   std::vector<LossSource> losses;
+  // Temperature probes of the housing (the bearings' housing ports; no heat flows through them). The bench joins
+  // them to the oil node (isothermal), a thermal model to its housing node; left unconnected each sits at 40 degC.
+  std::vector<ThermalPort> housing_probes;
   double ratio = 1.0;  // input speed / output speed
   // Full parameter names of the calibration factors per loss class ("mesh" -> {...}).
   std::map<std::string, std::vector<std::string>> class_factor_params;

@@ -38,7 +38,13 @@ ThermalBench::ThermalBench(const gearbox::GearboxSpec& spec, const GearboxFactor
   const auto oil_it = spec.lubricants.find(spec.oil);
   if (oil_it == spec.lubricants.end()) throw InputError(fmt::format("{}: unknown gearbox oil '{}'", spec.source, spec.oil));
   if (options_.start_temp_C) T_start_K_ = units::celsius_to_kelvin(*options_.start_temp_C);
-  else if (run_.has_measured_oil()) T_start_K_ = units::celsius_to_kelvin(run_.oil_temp_C.front());
+  else if (run_.has_measured_oil()) {
+    // The measured oil temperature averaged over the first 10 s (a single sample would carry its noise).
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < run_.time_s.size() && run_.time_s[i] <= run_.time_s.front() + 10.0; ++i, ++n) sum += run_.oil_temp_C[i];
+    T_start_K_ = units::celsius_to_kelvin(sum / n);
+  }
   else T_start_K_ = units::celsius_to_kelvin(run_.has_ambient() ? run_.ambient_C.front() : options_.ambient_C);
 
   auto& gearbox = model_.add_subsystem("gearbox");
@@ -84,6 +90,7 @@ ThermalBench::ThermalBench(const gearbox::GearboxSpec& spec, const GearboxFactor
   auto& meter = model_.add<HeatFlowSensor>("loss_heat");
   model_.connect(parts_.oil, meter.port_a);
   model_.connect(meter.port_b, nodes_.loss_node);
+  for (const auto& probe : parts_.housing_probes) model_.connect(probe, nodes_.housing);
   if (options_.energy_meters) {
     auto& e_loss = model_.add<Integrator>("loss_energy", 1.0, 0.0, 1e5);
     auto& e_amb = model_.add<Integrator>("ambient_energy", 1.0, 0.0, 1e5);
@@ -125,7 +132,11 @@ ThermalRunResult ThermalBench::simulate() {
   const auto t_wall = std::chrono::steady_clock::now();
   model_.reset_modes();
   TransientSolver solver(model_, options_.solver);
-  if (!options_.sensitivity_params.empty()) solver.enable_sensitivities(options_.sensitivity_params);
+  if (!options_.sensitivity_params.empty()) {
+    SensitivityOptions so;
+    so.error_control = options_.sensitivity_error_control;
+    solver.enable_sensitivities(options_.sensitivity_params, so);
+  }
   ThermalRunResult out;
   out.raw = solver.simulate(run_.time_s.front(), output_times(), initial_state(),
                             std::vector<double>(static_cast<std::size_t>(model_.size()), 0.0));

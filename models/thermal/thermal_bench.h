@@ -27,11 +27,12 @@ namespace edrive::thermal {
 struct ThermalBenchOptions {
   double input_lag_s = 0.0;   // > 0: first-order lag on both inputs (smooths measured torque and speed)
   double ambient_C = 15.0;    // used when the run has no ambient column
-  std::optional<double> start_temp_C;  // default: the measured oil temperature at t0, else the ambient at t0
+  std::optional<double> start_temp_C;  // default: the measured oil temperature (mean of the first 10 s), else the ambient at t0
   double output_interval_s = 0.0;      // 0: the run's own sample times
   // Forward sensitivities (IDAS) of the run with respect to these parameters (full names), e.g. the
   // heat-transfer coefficients nodes().alpha_params or an effect; empty: none.
   std::vector<std::string> sensitivity_params;
+  bool sensitivity_error_control = true;  // off: faster, the sensitivities are then only as accurate as the states' steps
   bool energy_meters = true;  // the two integrators (off for steady-state solves: they have no steady state)
   // Algebraic unknowns out of the error test: a run may start with the bench at rest (torques grow from 0).
   TransientOptions solver = [] {
