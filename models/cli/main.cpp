@@ -11,8 +11,10 @@
 
 #include "lib/error.h"
 #include "models/cli/bench_commands.h"
+#include "models/cli/cycle_command.h"
 #include "models/cli/diagnose_command.h"
 #include "models/cli/example_command.h"
+#include "models/cli/identify_command.h"
 #include "models/cli/thermal_command.h"
 #include "models/examples/torsional_chain.h"
 #include "solver/transient_solver.h"
@@ -91,6 +93,8 @@ int main(int argc, char** argv) {
   edrive::cli::add_example_command(app);
   auto run_diagnose_command = edrive::cli::add_diagnose_commands(app);
   auto run_thermal_command = edrive::cli::add_thermal_commands(app);
+  auto run_cycle_command = edrive::cli::add_cycle_command(app);
+  auto run_identify_command = edrive::cli::add_identify_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -105,6 +109,10 @@ int main(int argc, char** argv) {
     if (rc2 >= 0) return rc2;
     const int rc3 = run_thermal_command();
     if (rc3 >= 0) return rc3;
+    const int rc_cycle = run_cycle_command();
+    if (rc_cycle >= 0) return rc_cycle;
+    const int rc4 = run_identify_command();
+    if (rc4 >= 0) return rc4;
   } catch (const edrive::Error& e) {
     std::cerr << "edrive: error: " << e.what() << "\n";
     return 1;

@@ -15,7 +15,11 @@ add_executable(edrive_bench_thermal bench_thermal.cpp)
 target_link_libraries(edrive_bench_thermal PRIVATE edrive_models benchmark::benchmark edrive_warnings)
 target_compile_definitions(edrive_bench_thermal PRIVATE EDRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(edrive_bench_cycle bench_cycle.cpp)
+target_link_libraries(edrive_bench_cycle PRIVATE edrive_models benchmark::benchmark edrive_warnings)
+target_compile_definitions(edrive_bench_cycle PRIVATE EDRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # `make bench` (or `cmake --build <dir> --target bench`): build and run all benchmarks.
-add_custom_target(bench COMMAND edrive_bench COMMAND edrive_bench_map COMMAND edrive_bench_thermal
-  DEPENDS edrive_bench edrive_bench_map edrive_bench_thermal USES_TERMINAL
+add_custom_target(bench COMMAND edrive_bench COMMAND edrive_bench_map COMMAND edrive_bench_thermal COMMAND edrive_bench_cycle
+  DEPENDS edrive_bench edrive_bench_map edrive_bench_thermal edrive_bench_cycle USES_TERMINAL
   COMMENT "Running the edrive benchmarks")
