@@ -1,4 +1,5 @@
 #include "models/cli/bench_commands.h"
+#include "models/cli/cycle_command.h"
 #include "models/cli/thermal_command.h"
 
 #include <chrono>
@@ -230,8 +231,17 @@ int run_demo(const std::string& dir, std::ostream& os) {
   th.json = dir + "/thermal.json";
   th.plots = dir + "/plots";
   run_thermal(th, os);
+  os << "\n-- the full vehicle: the eRAD2450 SUV on the WLTC class 3b (docs/vehicle.md)\n";
+  CycleCommandOptions cy;
+  cy.model = default_model();
+  cy.cycle = "wltc";
+  cy.out = dir + "/wltc_traces.csv";
+  cy.classification = dir + "/wltc_classification.csv";
+  cy.json = dir + "/wltc.json";
+  cy.plots = dir + "/plots";
+  run_cycle(cy, os);
   os << "\nFiles: " << dir << "/map.csv (loss map with breakdown), compare.csv, calibrate.json, factors.json, thermal_traces.csv,\n"
-        "thermal.json, plots/*.png|svg\n";
+        "thermal.json, wltc_traces.csv, wltc_classification.csv, wltc.json, plots/*.png|svg\n";
   os << "Constant factors fitted and judged on the same 34 points say little about physics. Which physical effect is\n"
         "missing, validated out of sample: `build/edrive diagnose --apply out/erad2450_diagnosed.json` (docs/diagnosis.md).\n";
   return 0;
@@ -264,7 +274,7 @@ std::function<int()> add_bench_commands(CLI::App& app) {
   cal->add_option("--factors-out", cal_opts->factors_out, "where to write the fitted factors")->capture_default_str();
 
   auto demo_dir = std::make_shared<std::string>("out");
-  auto* demo = app.add_subcommand("demo", "the bundled eRAD2450 case study: map, comparison, calibration");
+  auto* demo = app.add_subcommand("demo", "the bundled eRAD2450 case study: map, comparison, calibration, thermal run, WLTC");
   demo->add_option("--out-dir", *demo_dir, "directory for the demo's files")->capture_default_str();
 
   return [=]() -> int {
