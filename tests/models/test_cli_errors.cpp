@@ -103,3 +103,22 @@ TEST(CliErrors, UnknownCommandAndOptionFailCleanly) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliErrors, ThermalRunWithUnsortedTimeNamesFileAndLine) {
+  const std::string f = temp_file("bad_run.csv", "time_s,input_torque_Nm,output_speed_rpm\n0,10,100\n5,10,100\n4,10,100\n");
+  expect_failure(run("thermal --run " + f), f + ":4:");
+}
+
+TEST(CliErrors, TimeSeriesDiagnosisNeedsAMeasuredOilTemperature) {
+  const std::string f = temp_file("no_oil_run.csv", "time_s,input_torque_Nm,output_speed_rpm\n0,10,100\n5,10,100\n");
+  expect_failure(run("diagnose --runs " + f), "oil_temp_C");
+}
+
+TEST(CliErrors, ThermalRunOnADataFileWithoutThermalSectionNamesIt) {
+  const std::string f = edited_model("no_thermal.json", R"("thermal": {)", R"("thermal_removed": {)");
+  expect_failure(run("thermal --model " + f), "\"thermal\" section");
+}
+
+}  // namespace
