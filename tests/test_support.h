@@ -1,9 +1,15 @@
 // Small helpers shared by the tests.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include "lib/model.h"
 #include "lib/result.h"
@@ -21,5 +27,40 @@ inline std::size_t sample_at(const Result& r, double t) {
 inline double at(const Result& r, const std::string& name, double t) {
   return r.value(sample_at(r, t), r.column_index(name));
 }
+
+// Expects `f` to throw E with every fragment in its message.
+template <class E>
+void expect_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "no error thrown";
+  } catch (const E& e) {
+    const std::string msg = e.what();
+    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << "'" << frag << "' not in: " << msg;
+  }
+}
+
+// The command-line tool (EDRIVE_CLI) run with `args`: exit code and the combined stdout + stderr.
+struct CliRun {
+  int code = 0;
+  std::string output;
+};
+
+#ifdef EDRIVE_CLI
+inline CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(EDRIVE_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) {
+    r.code = -1;
+    return r;
+  }
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+#endif
 
 }  // namespace edrive::test

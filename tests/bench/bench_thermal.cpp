@@ -14,64 +14,41 @@ namespace {
 
 const std::string kModel = std::string(EDRIVE_SOURCE_DIR) + "/models/erad2450/erad2450.json";
 
-void report(benchmark::State& state, double oil_end_C, long steps, double duration_s, int unknowns) {
-  state.counters["unknowns"] = unknowns;
-  state.counters["steps"] = static_cast<double>(steps);
-  (void)oil_end_C;  // checked by the tests (test_thermal_bench.cpp), not reported here
-  // Simulated seconds per wall second.
-  state.counters["real_time_factor"] = benchmark::Counter(duration_s, benchmark::Counter::kIsIterationInvariantRate);
-}
-
-void BM_ThermalRunPhysical(benchmark::State& state) {
-  const auto spec = edrive::gearbox::read_gearbox_spec(kModel);
-  const auto run = edrive::thermal::bench_programme();
-  edrive::thermal::ThermalBench bench(spec, run);
-  double oil_end_C = 0.0;
+// Times bench.simulate(); counters: unknowns, IDAS steps of the last run, simulated seconds per wall second.
+// (The oil temperature the runs reach is checked by tests/models/test_thermal_bench.cpp, not here.)
+void time_runs(benchmark::State& state, edrive::thermal::ThermalBench& bench) {
   long steps = 0;
   for (auto _ : state) {
     const auto r = bench.simulate();
-    oil_end_C = r.oil_temp_end_C;
     steps = r.stats.steps;
-    benchmark::DoNotOptimize(oil_end_C);
+    benchmark::DoNotOptimize(steps);
   }
-  report(state, oil_end_C, steps, run.duration_s(), bench.model().size());
+  state.counters["unknowns"] = bench.model().size();
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["real_time_factor"] = benchmark::Counter(bench.run().duration_s(), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_ThermalRunPhysical(benchmark::State& state) {
+  edrive::thermal::ThermalBench bench(edrive::gearbox::read_gearbox_spec(kModel), edrive::thermal::bench_programme());
+  time_runs(state, bench);
 }
 
 void BM_ThermalRunMapBased(benchmark::State& state) {
   const auto spec = edrive::gearbox::read_gearbox_spec(kModel);
-  const auto run = edrive::thermal::bench_programme();
   edrive::gearbox::GearboxBench map_bench(spec);
   const auto table = edrive::thermal::generate_loss_table(map_bench, edrive::thermal::default_loss_table_grid());
   const double ratio = spec.overall_ratio();
   edrive::thermal::ThermalBench bench(spec, [&](edrive::System& s) { return edrive::thermal::build_map_gearbox(s, ratio, table); },
-                                      run);
-  double oil_end_C = 0.0;
-  long steps = 0;
-  for (auto _ : state) {
-    const auto r = bench.simulate();
-    oil_end_C = r.oil_temp_end_C;
-    steps = r.stats.steps;
-    benchmark::DoNotOptimize(oil_end_C);
-  }
-  report(state, oil_end_C, steps, run.duration_s(), bench.model().size());
+                                      edrive::thermal::bench_programme());
+  time_runs(state, bench);
 }
 
 void BM_ThermalRunPhysicalWithSensitivities(benchmark::State& state) {
-  const auto spec = edrive::gearbox::read_gearbox_spec(kModel);
-  const auto run = edrive::thermal::bench_programme();
   edrive::thermal::ThermalBenchOptions o;
   o.sensitivity_params = {"thermal_bench.thermal.steel_to_oil.alpha0", "thermal_bench.thermal.oil_to_housing.alpha",
                           "thermal_bench.thermal.housing_to_ambient.alpha"};
-  edrive::thermal::ThermalBench bench(spec, run, o);
-  double oil_end_C = 0.0;
-  long steps = 0;
-  for (auto _ : state) {
-    const auto r = bench.simulate();
-    oil_end_C = r.oil_temp_end_C;
-    steps = r.stats.steps;
-    benchmark::DoNotOptimize(oil_end_C);
-  }
-  report(state, oil_end_C, steps, run.duration_s(), bench.model().size());
+  edrive::thermal::ThermalBench bench(edrive::gearbox::read_gearbox_spec(kModel), edrive::thermal::bench_programme(), o);
+  time_runs(state, bench);
 }
 
 }  // namespace

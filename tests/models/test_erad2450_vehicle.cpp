@@ -20,22 +20,14 @@
 #include "models/gearbox/gearbox_spec.h"
 #include "models/vehicle/drive_cycle.h"
 #include "models/vehicle/dwell_classification.h"
+#include "tests/test_support.h"
 
 namespace edrive::erad2450 {
 namespace {
 
 const std::string kModels = std::string(EDRIVE_SOURCE_DIR) + "/models";
 
-template <class E>
-void expect_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << "'" << frag << "' not in: " << msg;
-  }
-}
+using test::expect_error;
 
 const gearbox::GearboxSpec& spec() {
   static const gearbox::GearboxSpec s = gearbox::read_gearbox_spec(kModels + "/erad2450/erad2450.json");

@@ -14,21 +14,12 @@
 #include "models/thermal/loss_table.h"
 #include "models/thermal/thermal_bench.h"
 #include "solver/steady_state_solver.h"
+#include "tests/test_support.h"
 
 namespace edrive::thermal {
 namespace {
 
-// Expects `f` to throw E with every fragment in its message.
-template <class E>
-void expect_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << "'" << frag << "' not in: " << msg;
-  }
-}
+using test::expect_error;
 
 gearbox::GearboxSpec erad2450() {
   return gearbox::read_gearbox_spec(std::string(EDRIVE_SOURCE_DIR) + "/models/erad2450/erad2450.json");

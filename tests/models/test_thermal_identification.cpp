@@ -18,6 +18,7 @@
 #include "models/gearbox/gearbox_spec.h"
 #include "models/thermal/synthetic_run.h"
 #include "models/thermal/thermal_identification.h"
+#include "tests/test_support.h"
 
 namespace edrive::thermal {
 namespace {
@@ -29,16 +30,7 @@ const std::array<double, 3> kTrueAlpha{320.0, 300.0, 30.0};
 const std::array<double, 3> kStartAlpha{200.0, 150.0, 50.0};
 constexpr double kSigma = 0.5;
 
-template <class E>
-void expect_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << "'" << frag << "' not in: " << msg;
-  }
-}
+using test::expect_error;
 
 const gearbox::GearboxSpec& erad2450() {
   static const gearbox::GearboxSpec spec =
@@ -216,21 +208,8 @@ TEST(ThermalIdentification, BadInputIsANamedError) {
 
 // The command-line tool: two synthetic one-cycle runs, `edrive identify` on both with the leave-one-run-out
 // validation and a JSON summary; a run without oil_temp_C is a named error.
-struct CliRun {
-  int code = 0;
-  std::string output;
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(EDRIVE_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 TEST(ThermalIdentification, CommandLineSynthesizesIdentifiesAndValidates) {
   const std::string dir = ::testing::TempDir();
