@@ -50,6 +50,14 @@ inline S smooth_abs(const S& x, double eps) {
   return x * tanh(x / eps);
 }
 
+// Smooth positive part max(x, 0) ~ (x + sqrt(x^2 + eps^2)) / 2: C-infinity, eps/2 at x = 0, within eps^2 / (4 |x|)
+// of max(x, 0) for |x| >> eps. For switching laws that sit inside Newton's iteration (a kink there can make the
+// corrector cycle across it).
+template <class S, class E>
+inline S smooth_pos(const S& x, const E& eps) {
+  return 0.5 * (x + sqrt(x * x + eps * eps));
+}
+
 template <class S>
 inline S square(const S& x) {
   return x * x;

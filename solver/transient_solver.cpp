@@ -337,6 +337,14 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   const auto ids = model_.differential_ids();
   std::copy(ids.begin(), ids.end(), N_VGetArrayPointer(m.id));
   for (int i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = options_.atol * model_.unknowns()[static_cast<std::size_t>(i)].nominal;
+  for (const auto& [name, tol] : options_.absolute_tolerances) {
+    const auto& us = model_.unknowns();
+    const auto it = std::find_if(us.begin(), us.end(), [&](const auto& u) { return u.name == name; });
+    if (it == us.end()) throw ModelError(fmt::format("absolute tolerance for '{}': model '{}' has no such unknown", name, model_.name()));
+    if (!(tol > 0.0) || !std::isfinite(tol))
+      throw ModelError(fmt::format("absolute tolerance for '{}' must be positive and finite, got {}", name, tol));
+    N_VGetArrayPointer(m.atol)[it - us.begin()] = tol;
+  }
 
   m.ida = IDACreate(m.ctx);
   if (m.ida == nullptr) throw SolverError("IDACreate failed");
@@ -347,6 +355,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   check(IDASetId(m.ida, m.id), "IDASetId");
   check(IDASetMaxNumSteps(m.ida, options_.max_steps), "IDASetMaxNumSteps");
   if (options_.max_step > 0.0) check(IDASetMaxStep(m.ida, options_.max_step), "IDASetMaxStep");
+  if (options_.max_order > 0) check(IDASetMaxOrd(m.ida, options_.max_order), "IDASetMaxOrd");
   if (options_.suppress_algebraic_error_test) check(IDASetSuppressAlg(m.ida, SUNTRUE), "IDASetSuppressAlg");
   const SparsePattern& pat = model_.jacobian_pattern();
   m.J = SUNSparseMatrix(n, n, pat.nnz(), CSC_MAT, m.ctx);

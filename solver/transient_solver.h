@@ -5,6 +5,7 @@
 // enable_sensitivities().
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,7 +20,13 @@ struct TransientOptions {
   double rtol = 1e-6;
   // Absolute tolerance per unit of a variable's nominal scale: atol_i = atol * nominal_i.
   double atol = 1e-8;
+  // Absolute tolerances set per unknown (full name -> tolerance in the unknown's own unit), overriding
+  // atol * nominal: for states whose small-scale motion does not matter to the results (e.g. the twist of a
+  // lightly damped shaft). An unknown name the model does not have is an error.
+  std::map<std::string, double> absolute_tolerances;
   double max_step = 0.0;          // 0: no limit
+  // Highest BDF order IDAS may use (1..5; IDASetMaxOrd). 0: IDAS's default 5.
+  int max_order = 0;
   // Leave the algebraic unknowns out of IDAS's local error test (IDASetSuppressAlg). Sound for index-1 DAEs
   // (the algebraic unknowns follow the differential ones); it lets a run start from an exact rest state whose
   // algebraic unknowns then grow from zero (e.g. torques behind ramped inputs), where the error test at

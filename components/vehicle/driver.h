@@ -7,11 +7,17 @@
 //   feed-forward F_ff = m_eff a_ref + F_road(v_ref),  F_road = f_R m g tanh(v/v_eps) + 0.5 rho c_d A v |v|
 //                c_ff = F_ff / F_env(v) if F_ff >= 0 (F_env = min(F_drive_max, P_drive_max / |v|)),
 //                       F_ff / F_brake_max otherwise
-//   PI           c0 = c_ff + x_i;  c = c0 + K_acc e if that is >= 0; else c0 + K_brk e if that is <= 0; else 0
-//                (the gain of the side the command is on; continuous, with a dead band between the sides)
+//   PI           c0 = c_ff + x_i;  c_a = c0 + K_acc e,  c_b = c0 + K_brk e
+//                c = pos(c_a) - pos(-max(c_a, c_b)),  pos(x) = (x + sqrt(x^2 + c_eps^2)) / 2 (smooth max(x, 0))
+//                (the gain of the side the command is on, a dead band between the sides; when the car is slower
+//                than the target (e > 0) the brake side keeps the accelerate gain, so c is continuous; max(c_a, c_b)
+//                is smoothed the same way. c_eps -> 0 gives the sharp law; the smooth corners keep Newton's
+//                iterates from flipping across a kink at a brake onset, which stopped runs at IDA_CONV_FAIL)
 //   integrator   dx_i/dt = K_i e + (sat(c) - c) / T_aw     (back-calculation anti-windup), sat = clamp(-1, 1)
-//   lags         T_f dA/dt + A = max(sat(c), 0),   T_f dB/dt + B = max(-sat(c), 0)
-//   outputs      brake = B,  accelerate = A clamp(1 - B / b_cut, 0, 1)  (= 0 once B >= b_cut = 1e-4)
+//   lags         T_f dA/dt + A = pos(sat(c)),   T_f dB/dt + B = pos(-sat(c))   (each within c_eps^2 / (4 |c|) of
+//                its sharp value away from c = 0; c_eps / 2 at c = 0)
+//   outputs      brake = B,  accelerate = A (1 - S(clamp(B / b_cut, 0, 1))),  S(x) = x^2 (3 - 2 x) (C1 fade; = 0 once
+//                B >= b_cut)
 // K_acc, K_brk are in command per (m/s), K_i in command per m. a_ref (anticipation) is supplied by the
 // caller, e.g. the cycle's dv_ref/dt or a look-ahead difference. See docs/components/vehicle.md.
 #pragma once
@@ -29,6 +35,9 @@ struct DriverSpec {
   double T_aw_s = 0.1;
   double T_f_s = 0.05;
   double b_cut = 1e-4;  // erad2450.md
+  // Width of the smooth corners of the switching law (dead band, lag inputs) [1] (assumption: 0.1 % of the
+  // command, 16.6 N of tractive force).
+  double c_eps = 1e-3;
   // Feed-forward vehicle data (erad2450.md "Full vehicle"). m_eff = m + 4 J_w / r^2 + J_rotor i^2 / r^2
   // = 2500 + 4 * 1.8 / 0.336^2 + 0.072 * 8.895^2 / 0.336^2 = 2500 + 63.8 + 50.5 = 2614.2 kg.
   double m_eff_kg = 2614.2;
@@ -75,19 +84,28 @@ class Driver final : public Element<Driver> {
     const S c0 = c_ff + lv(x_i);
     const S c_a = c0 + lv(K_acc_) * e;
     const S c_b = c0 + lv(K_brk_) * e;
-    const S c = c_a >= 0.0 ? c_a : (c_b <= 0.0 ? c_b : S(0.0));
+    // Dead band between the sides, smooth: c = pos(c_a) - pos(-max(c_a, c_b)), pos(x) = smooth max(x, 0) of width
+    // c_eps. For e <= 0 this is "c_a if >= 0, c_b if <= 0, else 0"; for e > 0 (the car slower than the target)
+    // the brake side keeps the accelerate gain (less braking), so c is continuous; and with the smooth corners
+    // c is C-infinity, so no corrector iterate flips across a kink at a brake onset.
+    const S ce = lv(c_eps_);
+    const S c_b_side = c_b + smooth_pos(S(c_a - c_b), ce);  // smooth max(c_a, c_b)
+    const S c = smooth_pos(c_a, ce) - smooth_pos(S(-c_b_side), ce);
     const S c_sat = c > 1.0 ? S(1.0) : (c < -1.0 ? S(-1.0) : c);
     r[integrator_] = lv.der(x_i) - lv(K_i_) * e - (c_sat - c) / lv(T_aw_);
-    r[lag_a_] = lv(T_f_) * lv.der(A) + lv(A) - (c_sat > 0.0 ? c_sat : S(0.0));
-    r[lag_b_] = lv(T_f_) * lv.der(B) + lv(B) - (c_sat < 0.0 ? S(-c_sat) : S(0.0));
-    const S cut_arg = 1.0 - lv(B) / lv(b_cut_);
-    const S cut = cut_arg > 1.0 ? S(1.0) : (cut_arg < 0.0 ? S(0.0) : cut_arg);
+    r[lag_a_] = lv(T_f_) * lv.der(A) + lv(A) - smooth_pos(c_sat, ce);
+    r[lag_b_] = lv(T_f_) * lv.der(B) + lv(B) - smooth_pos(S(-c_sat), ce);
+    // C1 fade (smoothstep over B in [0, b_cut]) instead of a linear ramp: the ramp's two kinks sit at the brake
+    // onset, where a corrector iterate flipping across a kink of slope 1/b_cut = 1e4 stalls Newton.
+    const S xb = lv(B) / lv(b_cut_);
+    const S xc = xb > 1.0 ? S(1.0) : (xb < 0.0 ? S(0.0) : xb);
+    const S cut = 1.0 - xc * xc * (3.0 - 2.0 * xc);
     r.output(accelerate, lv(A) * cut);
     r.output(brake, lv(B));
   }
 
  private:
-  ParamRef K_acc_, K_brk_, K_i_, T_aw_, T_f_, b_cut_, m_eff_, m_, g_, f_R0_, f_R1_, c_d_, A_, rho_, v_eps_,
+  ParamRef K_acc_, K_brk_, K_i_, T_aw_, T_f_, b_cut_, c_eps_, m_eff_, m_, g_, f_R0_, f_R1_, c_d_, A_, rho_, v_eps_,
       F_drive_max_, P_drive_max_, F_brake_max_;
   EqRef integrator_, lag_a_, lag_b_;
 };

@@ -95,6 +95,8 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
   vo.output_interval_s = o.interval_s;
   vo.rear_tyre_slip = !o.rigid_wheels;
   if (o.rtol > 0.0) vo.solver.rtol = o.rtol;
+  if (o.max_order > 0) vo.solver.max_order = o.max_order;
+  if (o.atol > 0.0) vo.solver.atol = o.atol;
   for (const auto& kv : o.set) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) throw InputError(fmt::format("--set '{}': expected NAME=VALUE", kv));
@@ -142,6 +144,9 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
                       e.battery_J / 1e3, e.battery_loss_J / 1e3, e.machine_loss_J / 1e3, e.gearbox_loss_J / 1e3,
                       e.side_shaft_damping_J / 1e3, e.brake_front_J / 1e3, e.brake_rear_J / 1e3, e.road_loss_J / 1e3, e.tyre_slip_J / 1e3, e.slope_J / 1e3,
                       e.kinetic_change_J / 1e3, e.spring_change_J / 1e3, e.residual_J / 1e3, e.relative_error);
+    os << fmt::format("    kinetic change: metered work {:+.4f} kJ, from the end speeds {:+.4f} kJ: integration error {:.1e} of the "
+                      "discharge (--rtol to tighten)\n",
+                      e.kinetic_change_J / 1e3, e.kinetic_change_states_J / 1e3, e.kinetic_integration_error);
     for (const char* mode : {"drive", "coast"}) {
       const auto& m = std::string(mode) == "drive" ? r.dwell.drive : r.dwell.coast;
       os << fmt::format("  energy-loss classification, {} (total loss {:.2f} Wh per class of |output torque| x output speed):\n", mode,
@@ -228,6 +233,8 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
                      {"tyre_slip", e.tyre_slip_J},
                      {"slope", e.slope_J},
                      {"kinetic_change", e.kinetic_change_J},
+                     {"kinetic_change_states", e.kinetic_change_states_J},
+                     {"kinetic_integration_error", e.kinetic_integration_error},
                      {"spring_change", e.spring_change_J},
                      {"wheel_drive", e.wheel_drive_J},
                      {"wheel_brake", e.wheel_brake_J},
@@ -243,6 +250,11 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
     j["classification"] = cl;
     j["wall_s"] = r.wall_s;
     j["steps"] = r.stats.steps;
+    j["solver"] = {{"steps", r.stats.steps},
+                   {"residual_evals", r.stats.residual_evals},
+                   {"jacobian_evals", r.stats.jacobian_evals},
+                   {"nonlinear_iters", r.stats.nonlinear_iters},
+                   {"error_test_fails", r.stats.error_test_fails}};
     j["unknowns"] = r.unknowns;
     analysis::write_json(j, o.json);
   }
@@ -265,7 +277,9 @@ std::function<int()> add_cycle_command(CLI::App& app) {
   c->add_option("--plots", o->plots, "write pictures into this directory");
   c->add_flag("--rigid-wheels", o->rigid_wheels, "rear wheels rolling without slip (default: tyres with longitudinal slip)");
   c->add_option("--set", o->set, "parameter override NAME=VALUE (full name, e.g. vehicle.side_shaft_l.d=5); repeatable");
-  c->add_option("--rtol", o->rtol, "solver relative tolerance (default 1e-6)")->check(CLI::PositiveNumber);
+  c->add_option("--rtol", o->rtol, "solver relative tolerance (default 1e-5)")->check(CLI::PositiveNumber);
+  c->add_option("--atol", o->atol, "solver absolute tolerance per unit of each variable's nominal scale")->check(CLI::PositiveNumber);
+  c->add_option("--max-order", o->max_order, "highest BDF order of the solver (1..5)")->check(CLI::Range(1, 5));
   c->add_flag("--quiet", o->quiet, "short report");
   return [=]() -> int {
     if (c->parsed()) return run_cycle(*o, std::cout);

@@ -26,7 +26,9 @@ struct CycleCommandOptions {
   std::string plots;
   bool rigid_wheels = false;         // rear wheels without slip (RigidWheel) instead of the default tyres with slip
   std::vector<std::string> set;      // NAME=VALUE parameter overrides
-  double rtol = 0.0;                 // > 0: solver relative tolerance (default 1e-6)
+  double rtol = 0.0;                 // > 0: solver relative tolerance (default 1e-5)
+  double atol = 0.0;                 // > 0: solver absolute tolerance per nominal scale
+  int max_order = 0;                 // > 0: highest BDF order (default: the vehicle options)
   bool quiet = false;                // only the one-line summary
 };
 

@@ -47,13 +47,32 @@ double trapezoid(const std::vector<double>& t, const std::vector<double>& x) {
 
 TransientOptions VehicleOptions::default_solver_options() {
   TransientOptions o;
-  o.rtol = 1e-6;
+  // Tolerances for a cycle's energy figures, not for its small-scale motion (docs/vehicle.md "Solver settings";
+  // the measured trade-off is in docs/performance.md):
+  // - rtol 1e-4: the gearbox loss energy agrees with an rtol 1e-6 run to ~1e-4, the battery energy to ~6e-4
+  //   (the kinetic work integration error, reported with every run); --rtol 1e-6 for reference runs.
+  // - absolute tolerances (default_absolute_tolerances(), applied in simulate() to the unknowns the variant has)
+  //   in each unknown's own unit where atol * nominal would resolve motion that carries no
+  //   energy: the side shafts' twist (a ~10 Hz mode with almost no damping: 0.03 N m s/rad against a critical
+  //   ~365) to 1e-4 rad = 1.1 N m of the 11 459 N m/rad shafts; the driver's commands and integrator to 1e-4
+  //   of full scale (the smooth corners leave them at ~1e-6 off their side, tracked to 1e-9 otherwise); the
+  //   machine torque lag to 0.06 N m (1e-4 of 626 N m); the brakes' normalised bristle states to 1e-3.
+  o.rtol = 1e-4;
   o.atol = 1e-8;
   // The cycle starts with every shaft at rest and all inputs zero: the algebraic torques then grow from zero, and
   // IDAS's error test at t0 fails at h ~ 1e-9 on their start derivatives unless they are left out of it
   // (IDASetSuppressAlg; sound for this index-1 DAE).
   o.suppress_algebraic_error_test = true;
   return o;
+}
+
+std::map<std::string, double> VehicleOptions::default_absolute_tolerances() {
+  std::map<std::string, double> a;
+  for (const char* shaft : {"vehicle.side_shaft_l.phi", "vehicle.side_shaft_r.phi"}) a[shaft] = 1e-4;
+  for (const char* d : {"vehicle.driver.A", "vehicle.driver.B", "vehicle.driver.x_i"}) a[d] = 1e-4;
+  a["vehicle.machine.tau_lag"] = 0.0626;
+  for (const char* b : {"vehicle.brake_fl.z", "vehicle.brake_fr.z", "vehicle.brake_rl.z", "vehicle.brake_rr.z"}) a[b] = 1e-3;
+  return a;
 }
 
 double EnergyTerms::sum_of_terms_J() const {
@@ -107,8 +126,12 @@ Erad2450Vehicle::Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle
   // Cycle inputs.
   const auto v_ref = cycle_.speed_m_s();
   const auto a_ref = cycle_.acceleration_m_s2();
-  auto& v_table = m.add<TimeTable>("v_ref", cycle_.time_s, v_ref, "m/s");
-  auto& a_table = m.add<TimeTable>("a_ref", cycle_.time_s, a_ref, "m/s2");
+  // C1 cubic Hermite interpolation (slopes = the central differences, i.e. the a_ref samples): with linear
+  // interpolation of the 1 Hz samples v_ref has a kink and a_ref a slope jump every second, each of which
+  // kicks the drive line's ~10 Hz torsional mode and restarts IDAS at low order. The Hermite integral over the
+  // cycle equals the trapezoid distance up to end terms; the spline may dip < 0.1 m/s below 0 before a start.
+  auto& v_table = m.add<TimeTable>("v_ref", cycle_.time_s, v_ref, "m/s", Interpolation::CubicHermite);
+  auto& a_table = m.add<TimeTable>("a_ref", cycle_.time_s, a_ref, "m/s2", Interpolation::CubicHermite);
   const std::vector<double> slope = cycle_.has_slope() ? cycle_.slope_pct : std::vector<double>(cycle_.time_s.size(), 0.0);
   auto& s_table = m.add<TimeTable>("slope", cycle_.time_s, slope, "1");
 
@@ -187,6 +210,8 @@ Erad2450Vehicle::Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle
   } else {
     DriverSpec dspec;
     dspec.F_drive_max_N = em_spec.T_max_N_m * parts_.ratio / r_w;
+    dspec.b_cut = options_.driver_b_cut;
+    dspec.T_f_s = options_.driver_T_f_s;
     auto& driver = m.add<Driver>("driver", dspec);
     m.connect(v_table.y, driver.v_ref);
     m.connect(a_table.y, driver.a_ref);
@@ -243,6 +268,35 @@ Erad2450Vehicle::Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle
   names_.e_wheel_drive = wheel_split.name() + ".pos";
   names_.e_wheel_brake = wheel_split.name() + ".neg";
   names_.e_battery = battery.name() + ".E";
+  // Kinetic work of every inertia, body and wheel (the bodies kinetic_energy_J() sums).
+  {
+    std::vector<std::pair<const Component*, vehicle::KineticWorkMeter*>> metered;
+    std::vector<const Component*> bodies;
+    for (const auto& c : m.components()) bodies.push_back(c.get());
+    for (const Component* c : bodies) {
+      using Motion = vehicle::KineticWorkMeter::Motion;
+      std::string local = c->name().substr(c->name().find('.') + 1);  // without the model's name
+      std::replace(local.begin(), local.end(), '.', '_');
+      const std::string meter_name = "e_kinetic_" + local;
+      if (const auto* in = dynamic_cast<const Inertia*>(c)) {
+        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
+        m.connect(k.flange, in->flange_a);
+        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
+      } else if (const auto* w = dynamic_cast<const RigidWheel*>(c)) {
+        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
+        m.connect(k.flange, w->hub);
+        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
+      } else if (const auto* t = dynamic_cast<const Tyre*>(c)) {
+        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
+        m.connect(k.flange, t->hub);
+        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
+      } else if (const auto* b = dynamic_cast<const VehicleBody*>(c)) {
+        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Translational, m.parameters().value(c->name() + ".m"));
+        m.connect(k.road, b->road);
+        names_.e_kinetic.push_back({c->name() + ".m", k.name() + ".m", k.name() + ".E"});
+      }
+    }
+  }
   if (!slip_power.empty()) {
     auto& slip = m.add<Sum>("tyre_slip_power");
     m.connect(*slip_power[0], slip.u1);
@@ -347,10 +401,51 @@ double Erad2450Vehicle::effective_mass_kg() const {
   return 2.0 * kinetic_energy_J(y.data());
 }
 
+EnergyTerms Erad2450Vehicle::energy_terms(const Result& r, std::size_t s) const {
+  const int nu = model_.size();
+  auto at = [&](const std::string& name) { return r.value(s, r.column_index(name)); };
+  EnergyTerms e;
+  e.battery_J = at(names_.e_battery) - r.value(0, r.column_index(names_.e_battery));
+  e.battery_discharge_J = at(names_.e_discharge);
+  e.battery_regen_J = at(names_.e_regen);
+  e.battery_loss_J = at(names_.e_batt_loss);
+  e.machine_loss_J = at(names_.e_machine);
+  e.gearbox_loss_J = at(names_.e_gearbox);
+  e.side_shaft_damping_J = at(names_.e_shaft);
+  e.brake_front_J = at(names_.e_brake_front);
+  e.brake_rear_J = at(names_.e_brake_rear);
+  e.road_loss_J = at(names_.e_road);
+  if (!names_.e_slip.empty()) e.tyre_slip_J = at(names_.e_slip);
+  e.slope_J = at(names_.e_slope);
+  e.wheel_drive_J = at(names_.e_wheel_drive);
+  e.wheel_brake_J = at(names_.e_wheel_brake);
+  std::vector<double> y0(static_cast<std::size_t>(nu)), y(static_cast<std::size_t>(nu));
+  for (int i = 0; i < nu; ++i) {
+    y0[static_cast<std::size_t>(i)] = r.value(0, i);
+    y[static_cast<std::size_t>(i)] = r.value(s, i);
+  }
+  for (const auto& k : names_.e_kinetic) e.kinetic_change_J += at(k.work);
+  e.kinetic_change_states_J = kinetic_energy_J(y.data()) - kinetic_energy_J(y0.data());
+  e.spring_change_J = spring_energy_J(y.data()) - spring_energy_J(y0.data());
+  e.residual_J = e.battery_J - e.sum_of_terms_J();
+  const double scale = std::max({std::abs(e.battery_J), e.battery_discharge_J, std::abs(e.kinetic_change_J), 1.0});
+  e.relative_error = std::abs(e.residual_J) / scale;
+  e.kinetic_integration_error = std::abs(e.kinetic_change_states_J - e.kinetic_change_J) / scale;
+  return e;
+}
+
 CycleResult Erad2450Vehicle::simulate() {
   const auto t_wall = std::chrono::steady_clock::now();
   model_.reset_modes();
-  TransientSolver solver(model_, options_.solver);
+  // The kinetic work meters carry copies of the inertias and masses: take the current values (after --set).
+  for (const auto& k : names_.e_kinetic) model_.parameters().set(k.meter_parameter, model_.parameters().value(k.body_parameter));
+  TransientOptions solver_options = options_.solver;
+  const auto& us = model_.unknowns();
+  for (const auto& [name, tol] : VehicleOptions::default_absolute_tolerances())
+    if (!solver_options.absolute_tolerances.count(name) &&
+        std::any_of(us.begin(), us.end(), [&](const auto& u) { return u.name == name; }))
+      solver_options.absolute_tolerances[name] = tol;
+  TransientSolver solver(model_, solver_options);
   const std::vector<double> y0 = initial_state();
   CycleResult out;
   out.cycle = cycle_.name;
@@ -468,30 +563,15 @@ CycleResult Erad2450Vehicle::simulate() {
       out.oil_temp_end_C = temps[k].back();
     }
 
-  // Energy balance (integrator states; kinetic and spring energy from the states).
-  EnergyTerms& e = out.energy;
-  e.battery_J = r.final_value(names_.e_battery) - r.value(0, r.column_index(names_.e_battery));
-  e.battery_discharge_J = r.final_value(names_.e_discharge);
-  e.battery_regen_J = r.final_value(names_.e_regen);
-  e.battery_loss_J = r.final_value(names_.e_batt_loss);
-  e.machine_loss_J = r.final_value(names_.e_machine);
-  e.gearbox_loss_J = r.final_value(names_.e_gearbox);
-  e.side_shaft_damping_J = r.final_value(names_.e_shaft);
-  e.brake_front_J = r.final_value(names_.e_brake_front);
-  e.brake_rear_J = r.final_value(names_.e_brake_rear);
-  e.road_loss_J = r.final_value(names_.e_road);
-  if (!names_.e_slip.empty()) e.tyre_slip_J = r.final_value(names_.e_slip);
-  e.slope_J = r.final_value(names_.e_slope);
-  e.wheel_drive_J = r.final_value(names_.e_wheel_drive);
-  e.wheel_brake_J = r.final_value(names_.e_wheel_brake);
-  std::vector<double> y_end(static_cast<std::size_t>(nu));
-  for (int i = 0; i < nu; ++i) y_end[static_cast<std::size_t>(i)] = r.value(n - 1, i);
-  for (int i = 0; i < nu; ++i) y[static_cast<std::size_t>(i)] = r.value(0, i);
-  e.kinetic_change_J = kinetic_energy_J(y_end.data()) - kinetic_energy_J(y.data());
-  e.spring_change_J = spring_energy_J(y_end.data()) - spring_energy_J(y.data());
-  e.residual_J = e.battery_J - e.sum_of_terms_J();
-  const double scale = std::max({std::abs(e.battery_J), e.battery_discharge_J, std::abs(e.kinetic_change_J), 1.0});
-  e.relative_error = std::abs(e.residual_J) / scale;
+  // Energy balance (integrator states; kinetic and spring energy from the states), at the end and, as a trace,
+  // at every sample (where the balance drifts, if it does).
+  out.energy = energy_terms(r, n - 1);
+  const EnergyTerms& e = out.energy;
+  {
+    std::vector<double> res(n);
+    for (std::size_t s = 0; s < n; ++s) res[s] = energy_terms(r, s).residual_J;
+    out.series.push_back({"energy_balance_residual_J", std::move(res)});
+  }
   out.loss_energy_Wh = e.gearbox_loss_J / 3600.0;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall).count();
   return out;

@@ -49,12 +49,20 @@ struct VehicleOptions {
   // ~10 Hz) has only the side shafts' 0.03 N m s/rad as damping (zeta ~ 1e-4), rings on every torque change and
   // costs IDAS ~10x the steps; the tyre slip is the physical damper. The slip power is a term of the balance.
   bool rear_tyre_slip = true;
-  // WheelBrake damping fade speed w_d [rad/s] (component default 0.1). 1 rad/s here: with 0.1 the run fails at
-  // brake onsets (IDA_CONV_FAIL at h ~ 1e-14, largest residual 'driver.brake lag'); assumption, see docs/vehicle.md.
-  double brake_w_d_rad_s = 1.0;
+  // WheelBrake damping fade speed w_d [rad/s] (the component default 0.1, an assumption).
+  double brake_w_d_rad_s = 0.1;
+  // Driver's accelerate-cut width b_cut [1] (component default 1e-4 = erad2450.md: "the accelerate command is cut
+  // when braking exceeds 1e-4"). 0.01 here (accelerate fades out over the first 1 % of brake, 245 N): with 1e-4
+  // the fade takes ~50 us at a brake onset and the physical-gearbox WLTC run stops there (IDA_CONV_FAIL at
+  // t = 150.5 s, h ~ 1e-8); see docs/vehicle.md. The data value stays available (b_cut = 1e-4 here or --set).
+  double driver_b_cut = 0.01;
+  // Driver's command lag T_f [s] (the component default 0.05 s, an assumption).
+  double driver_T_f_s = 0.05;
   // Parameter values set after assembly (full names, e.g. "vehicle.side_shaft_l.d"), for studies and checks.
   std::map<std::string, double> parameters;
   TransientOptions solver = default_solver_options();
+  // Absolute tolerances per unknown the cycle runs use unless `solver` sets them (see the .cpp for why).
+  static std::map<std::string, double> default_absolute_tolerances();
   static TransientOptions default_solver_options();
 };
 
@@ -70,7 +78,11 @@ struct EnergyTerms {
   double road_loss_J = 0;        // rolling + aerodynamic resistance work
   double tyre_slip_J = 0;        // slip power of the rear tyres (0 with rigid wheels)
   double slope_J = 0;            // work against the slope force (potential energy)
-  double kinetic_change_J = 0;   // body, wheels, rotor, gearbox shafts
+  double kinetic_change_J = 0;   // body, wheels, rotor, gearbox shafts: the integrated work done on them (meters)
+  // The same change from the states, sum J (w1^2 - w0^2) / 2, and its difference from the metered work relative to
+  // the battery discharge: the integration error of the quadratic invariant (see models/vehicle/energy_meters.h).
+  double kinetic_change_states_J = 0;
+  double kinetic_integration_error = 0;
   double spring_change_J = 0;    // side-shaft twist
   double wheel_drive_J = 0;      // positive work delivered at the rear hubs (side shafts -> wheels)
   double wheel_brake_J = 0;      // work the wheels return into the drive line (regeneration + drag)
@@ -127,6 +139,8 @@ class Erad2450Vehicle {
   // Kinetic energy of every inertia (body, wheels, rotor, gearbox shafts) and the side shafts' spring energy at a state.
   double kinetic_energy_J(const double* y) const;
   double spring_energy_J(const double* y) const;
+  // The energy terms from the start to output sample s of a run.
+  EnergyTerms energy_terms(const Result& r, std::size_t s) const;
   // Effective mass 2 E_kin / v^2 of the rolling vehicle (all inertias referred to the body) [kg].
   double effective_mass_kg() const;
 
@@ -137,6 +151,11 @@ class Erad2450Vehicle {
     double wheel_F_sign[4] = {-1, -1, -1, -1};  // propulsive force on the body = sign * wheel_F
     std::string e_battery, e_batt_loss, e_machine, e_gearbox, e_shaft, e_brake_front, e_brake_rear, e_road, e_slope,
         e_discharge, e_regen, e_wheel_drive, e_wheel_brake, distance, heat_to_ambient, e_slip;
+    // Kinetic work meters: (metered body's inertia or mass parameter, the meter's copy of it, the meter's state).
+    struct KineticMeter {
+      std::string body_parameter, meter_parameter, work;
+    };
+    std::vector<KineticMeter> e_kinetic;
     std::string machine_speed, output_speed;  // "<port>.w" across names
   };
   const Names& names() const { return names_; }

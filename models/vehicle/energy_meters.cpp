@@ -20,4 +20,18 @@ ProductIntegrator::ProductIntegrator(const ComponentContext& ctx, double nominal
 
 std::string ProductIntegrator::type_name() const { return "ProductIntegrator"; }
 
+KineticWorkMeter::KineticWorkMeter(const ComponentContext& ctx, Motion motion, double inertia, double nominal)
+    : Element(ctx), motion_(motion) {
+  if (motion == Motion::Rotary) {
+    flange = rotary_port("flange");
+    J_ = parameter("J", "kg.m2", inertia, Range::non_negative(), "inertia of the metered body (copied from it)");
+  } else {
+    road = translational_port("road");
+    J_ = parameter("m", "kg", inertia, Range::non_negative(), "mass of the metered body (copied from it)");
+  }
+  E = signal_output("E", "J", nominal, 0.0, VarKind::Differential);
+}
+
+std::string KineticWorkMeter::type_name() const { return "KineticWorkMeter"; }
+
 }  // namespace edrive::vehicle

@@ -22,9 +22,13 @@
 namespace edrive {
 namespace {
 
-Result open_loop(double v_ref, double a_ref, double v, double t_end) {
+// c_eps -> 0 gives the sharp switching law the closed-form checks below are written for; the default smooth
+// corners are checked on their own (SmoothCornersAtStandstillByHand).
+Result open_loop(double v_ref, double a_ref, double v, double t_end, double c_eps = 1e-12) {
   Model m("d");
-  auto& drv = m.add<Driver>("driver");
+  DriverSpec spec;
+  spec.c_eps = c_eps;
+  auto& drv = m.add<Driver>("driver", spec);
   auto& cr = m.add<Constant>("v_ref", v_ref, "m/s");
   auto& ca = m.add<Constant>("a_ref", a_ref, "m/s2");
   auto& cv = m.add<Constant>("v", v, "m/s");
@@ -76,6 +80,29 @@ TEST(VehicleDriver, FeedForwardAloneHoldsACruise) {
   const Result r = open_loop(10.0, 0.0, 10.0, 2.0);
   EXPECT_NEAR(test::at(r, "d.driver.accelerate", 2.0), kCff, 1e-9);
   EXPECT_NEAR(test::at(r, "d.driver.brake", 2.0), 0.0, 1e-12);
+}
+
+TEST(VehicleDriver, SmoothCornersAtStandstillByHand) {
+  // v_ref = v = 0, a_ref = 0: c_ff = 0 and e = 0, so c_a = c_b = 0. With pos(x) = (x + sqrt(x^2 + eps^2)) / 2,
+  // eps = c_eps = 1e-3: max(c_a, c_b) -> c_b + pos(0) = eps / 2; c = pos(0) - pos(-eps / 2)
+  // = eps / 2 - eps (sqrt(1.25) - 0.5) / 2 = 0.190983 eps; the lags settle at pos(c) = 0.604529 eps and
+  // pos(-c) = 0.413546 eps (sqrt(0.190983^2 + 1) = 1.018074) (x_i stays 0: e = 0). Accelerate = A (1 - S(B / b_cut)), S(x) = x^2 (3 - 2 x),
+  // B / b_cut = 0.413546e-3 / 1e-4 > 1 with the component default b_cut = 1e-4: cut to 0.
+  const Result r = open_loop(0.0, 0.0, 0.0, 2.0, 1e-3);
+  const double eps = 1e-3;
+  const double c = 0.5 * eps - 0.5 * eps * (std::sqrt(1.25) - 0.5);
+  EXPECT_NEAR(c / eps, 0.190983, 1e-6);
+  const double A = 0.5 * (c + std::sqrt(c * c + eps * eps)), B = 0.5 * (-c + std::sqrt(c * c + eps * eps));
+  EXPECT_NEAR(A / eps, 0.604529, 1e-6);
+  EXPECT_NEAR(B / eps, 0.413546, 1e-6);
+  EXPECT_NEAR(test::at(r, "d.driver.A", 2.0), A, 1e-9);
+  EXPECT_NEAR(test::at(r, "d.driver.brake", 2.0), B, 1e-9);
+  EXPECT_NEAR(test::at(r, "d.driver.accelerate", 2.0), 0.0, 1e-12);
+  // Away from the corners the smooth law is within eps^2 / (4 |x|) per corner of the sharp one: the brake-side
+  // case above (c = -0.2853 at t = 0, two corners in series, 8.8e-7 each) differs from its closed form by < 2e-6.
+  const Result s = open_loop(10.0, 0.0, 11.0, 0.5, 1e-3);
+  const double a = 0.3 - kCff, b = 0.2, T = 0.05;
+  EXPECT_NEAR(test::at(s, "d.driver.brake", 0.5), a + b * 0.5 - b * T + (b * T - a) * std::exp(-0.5 / T), 2e-6);
 }
 
 TEST(VehicleDriver, ClosedLoopTracksARampCruiseAndStopWithRegeneration) {

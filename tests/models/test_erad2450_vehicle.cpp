@@ -141,7 +141,15 @@ TEST(Erad2450Vehicle, WltcEnergyBalanceClosesWithEveryTermReported) {
               e.battery_J / 1e3, e.battery_discharge_J / 1e3, e.battery_regen_J / 1e3, e.battery_loss_J / 1e3, e.machine_loss_J / 1e3,
               e.gearbox_loss_J / 1e3, e.side_shaft_damping_J / 1e3, e.brake_front_J / 1e3, e.brake_rear_J / 1e3, e.road_loss_J / 1e3,
               e.tyre_slip_J / 1e3, e.slope_J / 1e3, e.kinetic_change_J / 1e3, e.spring_change_J / 1e3, e.residual_J / 1e3, e.relative_error);
-  EXPECT_LT(e.relative_error, 1e-4);
+  // Every flow is metered by the same integrator, so the balance closes to the corrector's tolerance, far below
+  // the 1e-4; the kinetic term is the metered work, and the state-based change (the car starts and ends
+  // at rest: 0) differs from it by the integration error of the quadratic invariant, ~6e-4 of the discharge at
+  // the default rtol 1e-4 (it falls with rtol: CycleErrorsFallWithTheTolerance).
+  EXPECT_LT(e.relative_error, 1e-5);
+  std::printf("[ WLTC kinetic ] metered %.4f kJ, from the states %.6f kJ, integration error %.2e\n", e.kinetic_change_J / 1e3,
+              e.kinetic_change_states_J / 1e3, e.kinetic_integration_error);
+  EXPECT_NEAR(e.kinetic_change_states_J, 0.0, 1.0);
+  EXPECT_LT(e.kinetic_integration_error, 1e-3);
   EXPECT_GT(e.gearbox_loss_J, 0.0);
   EXPECT_GT(e.battery_regen_J, 0.0);
   EXPECT_GT(e.brake_front_J, 0.0);
@@ -192,6 +200,37 @@ TEST(Erad2450Vehicle, MapAndPhysicalGearboxWithinThreePercentOnTheWltc) {
   EXPECT_NEAR(sum / p.loss_energy_Wh, 1.0, 0.01);
   for (const char* cls : {"mesh", "churning", "bearings", "seals"}) EXPECT_GT(p.class_share.at(cls), 0.0) << cls;
   EXPECT_NEAR(p.dwell.total_Wh("total") / sum, 1.0, 1e-9);
+}
+
+TEST(Erad2450Vehicle, CycleErrorsFallWithTheTolerance) {
+  // The map-based WLTC at rtol 1e-6 (the reference) against the default run: the gearbox loss energy agrees to
+  // < 3e-4, the kinetic integration error falls below 1e-4, and the balance still closes.
+  VehicleOptions o;
+  o.gearbox = "map";
+  o.loss_table = loss_table();
+  o.solver.rtol = 1e-6;
+  Erad2450Vehicle car(spec(), wltc(), o);
+  const CycleResult ref = car.simulate();
+  const CycleResult& def = wltc_run("map");
+  std::printf("[ WLTC map rtol 1e-6 ] %ld steps, wall %.3f s, loss %.4f Wh (default %.4f Wh, %+.2e), kinetic error %.2e (default %.2e)\n",
+              ref.stats.steps, ref.wall_s, ref.loss_energy_Wh, def.loss_energy_Wh, def.loss_energy_Wh / ref.loss_energy_Wh - 1.0,
+              ref.energy.kinetic_integration_error, def.energy.kinetic_integration_error);
+  EXPECT_NEAR(def.loss_energy_Wh / ref.loss_energy_Wh, 1.0, 3e-4);
+  EXPECT_LT(ref.energy.kinetic_integration_error, 1e-4);
+  EXPECT_LT(ref.energy.kinetic_integration_error, def.energy.kinetic_integration_error);
+  EXPECT_LT(ref.energy.relative_error, 1e-5);
+}
+
+TEST(Erad2450Vehicle, NedcRunsWithThePhysicalGearbox) {
+  // The NEDC's sharp corners (constant-acceleration ramps, 1 Hz samples) used to stop the run at a brake onset.
+  Erad2450Vehicle car(spec(), vehicle::load_drive_cycle("nedc", kModels), VehicleOptions{});
+  const CycleResult r = car.simulate();
+  std::printf("[ NEDC physical ] %ld steps, wall %.3f s, loss %.2f Wh, RMS error %.3f km/h\n", r.stats.steps, r.wall_s,
+              r.loss_energy_Wh, r.speed_rms_error_kmh);
+  EXPECT_NEAR(r.distance_km / 11.028, 1.0, 0.005);
+  EXPECT_LT(r.speed_rms_error_kmh, 1.0);
+  EXPECT_LT(r.energy.relative_error, 1e-5);
+  EXPECT_LT(r.energy.kinetic_integration_error, 1e-3);
 }
 
 // --- road load and coast-down --------------------------------------------------------------------------------------

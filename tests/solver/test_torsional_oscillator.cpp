@@ -6,6 +6,7 @@
 #include "components/rotary/fixed.h"
 #include "components/rotary/inertia.h"
 #include "components/rotary/spring_damper.h"
+#include "lib/error.h"
 #include "solver/transient_solver.h"
 #include "tests/test_support.h"
 
@@ -45,6 +46,48 @@ TEST(DampedOscillator, MatchesClosedFormSolution) {
   // Relative to the amplitudes: w_max ~ |A| w_n = 1 rad/s, phi_max = 0.1 rad.
   EXPECT_LT(max_err_w / 1.0, 1e-6);
   EXPECT_LT(max_err_phi / 0.1, 1e-6);
+}
+
+// Per-unknown absolute tolerances and the order cap are honoured (a looser twist tolerance takes fewer steps, and
+// the answer stays within it), and a name the model does not have is an error naming it.
+TEST(DampedOscillator, PerUnknownAbsoluteToleranceAndOrderCap) {
+  auto run = [](const TransientOptions& opt, long* steps) {
+    Model m("osc");
+    auto& J = m.add<Inertia>("J", 1.0, 0.0);
+    auto& sd = m.add<SpringDamper>("spring", 100.0, 2.0, 0.0, 0.1);
+    auto& ground = m.add<Fixed>("ground");
+    m.connect(J.flange_b, sd.flange_a);
+    m.connect(sd.flange_b, ground.flange);
+    m.assemble();
+    TransientSolver solver(m, opt);
+    const Result r = solver.simulate(0.0, {10.0});
+    *steps = r.stats.steps;
+    return r.final_value("osc.spring.phi_rel");
+  };
+  // phi_rel(10 s) = -phi(10) with the closed form of MatchesClosedFormSolution (decayed to ~5e-6 rad: there the
+  // absolute tolerances, not rtol, set the step size).
+  const double wn = 10.0, zeta = 0.1, wd = wn * std::sqrt(1.0 - zeta * zeta), A = -0.1, B = zeta * wn * A / wd;
+  const double exact = -std::exp(-zeta * wn * 10.0) * (A * std::cos(wd * 10.0) + B * std::sin(wd * 10.0));
+  TransientOptions tight;
+  tight.rtol = 1e-6;
+  tight.atol = 1e-10;
+  long n_tight = 0, n_loose = 0, n_order2 = 0;
+  const double phi_tight = run(tight, &n_tight);
+  TransientOptions loose = tight;
+  loose.absolute_tolerances["osc.spring.phi_rel"] = 1e-4;
+  loose.absolute_tolerances["osc.J.flange_a.w"] = 1e-3;
+  const double phi_loose = run(loose, &n_loose);
+  TransientOptions order2 = tight;
+  order2.max_order = 2;
+  const double phi_order2 = run(order2, &n_order2);
+  EXPECT_NEAR(phi_tight, exact, 1e-8);
+  EXPECT_NEAR(phi_loose, exact, 1e-3);
+  EXPECT_NEAR(phi_order2, exact, 1e-8);
+  EXPECT_LT(n_loose, n_tight);
+  EXPECT_GT(n_order2, n_tight);  // BDF2 needs more steps than up to BDF5 for the same tolerance
+  TransientOptions bad = tight;
+  bad.absolute_tolerances["osc.spring.no_such"] = 1e-4;
+  test::expect_error<ModelError>([&] { run(bad, &n_loose); }, {"osc.spring.no_such", "no such unknown"});
 }
 
 }  // namespace
