@@ -46,6 +46,7 @@ bench: build
 	@./$(BUILD)/tests/bench/edrive_bench
 	@./$(BUILD)/tests/bench/edrive_bench_map
 	@./$(BUILD)/tests/bench/edrive_bench_thermal
+	@./$(BUILD)/tests/bench/edrive_bench_cycle
 
 sanitize: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEDRIVE_SANITIZE=ON -DEDRIVE_WERROR=$(WERROR) \

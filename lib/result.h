@@ -37,6 +37,8 @@ class Result {
   int column_index(const std::string& name) const;  // throws ModelError if unknown
   std::vector<double> column(const std::string& name) const;
   double value(std::size_t sample, int column) const { return data_[sample * names_.size() + static_cast<std::size_t>(column)]; }
+  // All columns of one sample (the model's unknowns in order).
+  const double* row(std::size_t sample) const { return data_.data() + sample * names_.size(); }
   double final_value(const std::string& name) const;
   // Writes "time [s],name [unit],..." then one line per sample. Throws InputError naming the path.
   void write_csv(const std::string& path) const;

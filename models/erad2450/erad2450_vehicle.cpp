@@ -323,6 +323,7 @@ Erad2450Vehicle::Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle
   names_.output_speed = port_w(parts_.output);
   m.assemble();
   for (const auto& [name, value] : options_.parameters) m.parameters().set(name, value);
+  collect_stored_energy_terms();
 }
 
 std::vector<double> Erad2450Vehicle::initial_state() const {
@@ -354,37 +355,36 @@ std::vector<double> Erad2450Vehicle::output_times() const {
   return g;
 }
 
-double Erad2450Vehicle::kinetic_energy_J(const double* y) const {
-  double E = 0.0;
+void Erad2450Vehicle::collect_stored_energy_terms() {
   const auto& P = model_.parameters();
-  auto speed = [&](const std::string& across_name) {
+  auto term = [&](const std::string& across_name, const std::string& parameter) {
     const auto [col, f] = model_.across(across_name);
-    return f * y[col];
+    return QuadraticTerm{col, f, P.index_of(parameter)};
   };
   for (const auto& c : model_.components()) {
-    if (dynamic_cast<const Inertia*>(c.get())) {
-      const double w = speed(c->name() + ".flange_a.w");
-      E += 0.5 * P.value(c->name() + ".J") * w * w;
-    } else if (dynamic_cast<const RigidWheel*>(c.get()) || dynamic_cast<const Tyre*>(c.get())) {
-      const double w = speed(c->name() + ".hub.w");
-      E += 0.5 * P.value(c->name() + ".J") * w * w;
-    } else if (dynamic_cast<const VehicleBody*>(c.get())) {
-      const double v = speed(c->name() + ".road.v");
-      E += 0.5 * P.value(c->name() + ".m") * v * v;
-    }
+    if (dynamic_cast<const Inertia*>(c.get()))
+      kinetic_terms_.push_back(term(c->name() + ".flange_a.w", c->name() + ".J"));
+    else if (dynamic_cast<const RigidWheel*>(c.get()) || dynamic_cast<const Tyre*>(c.get()))
+      kinetic_terms_.push_back(term(c->name() + ".hub.w", c->name() + ".J"));
+    else if (dynamic_cast<const VehicleBody*>(c.get()))
+      kinetic_terms_.push_back(term(c->name() + ".road.v", c->name() + ".m"));
+    else if (dynamic_cast<const SideShaft*>(c.get()))
+      spring_terms_.push_back({model_.index_of(c->name() + ".phi"), 1.0, P.index_of(c->name() + ".c")});
+  }
+}
+
+double Erad2450Vehicle::stored_energy_J(const std::vector<QuadraticTerm>& terms, const double* y) const {
+  double E = 0.0;
+  for (const auto& q : terms) {
+    const double x = q.factor * y[q.column];
+    E += 0.5 * model_.parameters().value(q.parameter) * x * x;
   }
   return E;
 }
 
-double Erad2450Vehicle::spring_energy_J(const double* y) const {
-  double E = 0.0;
-  for (const auto& c : model_.components())
-    if (dynamic_cast<const SideShaft*>(c.get())) {
-      const double phi = y[model_.index_of(c->name() + ".phi")];
-      E += 0.5 * model_.parameters().value(c->name() + ".c") * phi * phi;
-    }
-  return E;
-}
+double Erad2450Vehicle::kinetic_energy_J(const double* y) const { return stored_energy_J(kinetic_terms_, y); }
+
+double Erad2450Vehicle::spring_energy_J(const double* y) const { return stored_energy_J(spring_terms_, y); }
 
 double Erad2450Vehicle::effective_mass_kg() const {
   // Every speed of a rolling vehicle at 1 m/s: 2 E_kin / v^2 = m + sum J (w / v)^2.
@@ -402,10 +402,20 @@ double Erad2450Vehicle::effective_mass_kg() const {
 }
 
 EnergyTerms Erad2450Vehicle::energy_terms(const Result& r, std::size_t s) const {
-  const int nu = model_.size();
-  auto at = [&](const std::string& name) { return r.value(s, r.column_index(name)); };
+  // Column lookups by name once per run (a run has thousands of samples).
+  if (meter_columns_.empty()) {
+    for (const std::string* name : {&names_.e_battery, &names_.e_discharge, &names_.e_regen, &names_.e_batt_loss, &names_.e_machine,
+                                     &names_.e_gearbox, &names_.e_shaft, &names_.e_brake_front, &names_.e_brake_rear, &names_.e_road,
+                                     &names_.e_slip, &names_.e_slope, &names_.e_wheel_drive, &names_.e_wheel_brake})
+      meter_columns_[*name] = name->empty() ? -1 : r.column_index(*name);
+    for (const auto& k : names_.e_kinetic) meter_columns_[k.work] = r.column_index(k.work);
+  }
+  auto at = [&](const std::string& name) {
+    const int c = meter_columns_.at(name);
+    return c < 0 ? 0.0 : r.value(s, c);
+  };
   EnergyTerms e;
-  e.battery_J = at(names_.e_battery) - r.value(0, r.column_index(names_.e_battery));
+  e.battery_J = at(names_.e_battery) - r.value(0, meter_columns_.at(names_.e_battery));
   e.battery_discharge_J = at(names_.e_discharge);
   e.battery_regen_J = at(names_.e_regen);
   e.battery_loss_J = at(names_.e_batt_loss);
@@ -415,18 +425,15 @@ EnergyTerms Erad2450Vehicle::energy_terms(const Result& r, std::size_t s) const 
   e.brake_front_J = at(names_.e_brake_front);
   e.brake_rear_J = at(names_.e_brake_rear);
   e.road_loss_J = at(names_.e_road);
-  if (!names_.e_slip.empty()) e.tyre_slip_J = at(names_.e_slip);
+  e.tyre_slip_J = at(names_.e_slip);
   e.slope_J = at(names_.e_slope);
   e.wheel_drive_J = at(names_.e_wheel_drive);
   e.wheel_brake_J = at(names_.e_wheel_brake);
-  std::vector<double> y0(static_cast<std::size_t>(nu)), y(static_cast<std::size_t>(nu));
-  for (int i = 0; i < nu; ++i) {
-    y0[static_cast<std::size_t>(i)] = r.value(0, i);
-    y[static_cast<std::size_t>(i)] = r.value(s, i);
-  }
   for (const auto& k : names_.e_kinetic) e.kinetic_change_J += at(k.work);
-  e.kinetic_change_states_J = kinetic_energy_J(y.data()) - kinetic_energy_J(y0.data());
-  e.spring_change_J = spring_energy_J(y.data()) - spring_energy_J(y0.data());
+  const double* y0 = r.row(0);
+  const double* y = r.row(s);
+  e.kinetic_change_states_J = kinetic_energy_J(y) - kinetic_energy_J(y0);
+  e.spring_change_J = spring_energy_J(y) - spring_energy_J(y0);
   e.residual_J = e.battery_J - e.sum_of_terms_J();
   const double scale = std::max({std::abs(e.battery_J), e.battery_discharge_J, std::abs(e.kinetic_change_J), 1.0});
   e.relative_error = std::abs(e.residual_J) / scale;

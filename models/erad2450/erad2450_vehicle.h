@@ -161,6 +161,20 @@ class Erad2450Vehicle {
   const Names& names() const { return names_; }
 
  private:
+  // 1/2 k (factor y[column])^2 with k = parameter `parameter`: an inertia's, mass's or spring's stored energy.
+  struct QuadraticTerm {
+    int column;
+    double factor;
+    int parameter;
+  };
+  void collect_stored_energy_terms();
+  double stored_energy_J(const std::vector<QuadraticTerm>& terms, const double* y) const;
+  std::vector<QuadraticTerm> kinetic_terms_, spring_terms_;
+  mutable std::map<std::string, int> meter_columns_;  // meter name -> result column (-1: meter absent), filled on first use
+
+ public:
+
+ private:
   Model model_;
   gearbox::GearboxSpec spec_;
   vehicle::DriveCycle cycle_;
