@@ -149,12 +149,21 @@ analysis::PlotResult plot_cycle(const CyclePlotData& d, const std::string& dir) 
     g.close();
     run_gnuplot(script, out);
   }
-  // 4. Classification heat maps: total loss, drive and coast.
+  // 4. Classification heat maps, drive and coast: the total loss, then each loss class that lost energy (mesh,
+  // churning, bearings, seals for the physical gearbox; the map-based one has only its total).
   if (d.dwell) {
     heat_map(d.dwell->drive, *d.dwell, "total", "drive", dir, "cycle_classification_drive",
              d.title + ": gearbox loss energy per class, drive", out);
     heat_map(d.dwell->coast, *d.dwell, "total", "coast", dir, "cycle_classification_coast",
              d.title + ": gearbox loss energy per class, coast", out);
+    for (const auto& [cls, cells] : d.dwell->drive.energy_Wh) {
+      if (cls == "total" || !(d.dwell->total_Wh(cls) > 0.0) || d.dwell->drive.energy_Wh.size() <= 2) continue;
+      for (const char* mode : {"drive", "coast"}) {
+        const DwellMatrix& m = std::string(mode) == "drive" ? d.dwell->drive : d.dwell->coast;
+        heat_map(m, *d.dwell, cls, mode, dir, fmt::format("cycle_classification_{}_{}", cls, mode),
+                 fmt::format("{}: {} loss energy per class, {}", d.title, cls, mode), out);
+      }
+    }
   }
   return out;
 }

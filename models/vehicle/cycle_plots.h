@@ -1,6 +1,6 @@
 // Pictures of a cycle run (gnuplot, PNG + SVG, data and scripts written next to them): the speed trace with the
 // loss traces, the temperature trace, the loss-share bars and the energy-loss classification as heat maps
-// (drive and coast). Without gnuplot the data and scripts are still written and ok = false with a message.
+// (drive and coast; the total and each loss class). Without gnuplot the data and scripts are still written and ok = false with a message.
 #pragma once
 
 #include <map>

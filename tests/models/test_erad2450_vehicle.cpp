@@ -335,6 +335,36 @@ TEST(CycleCommand, NedcWithTheMapGearboxWritesJsonTracesAndClassification) {
   EXPECT_NE(header.find("loss_map_W"), std::string::npos);
 }
 
+TEST(CycleCommand, UserTraceWithThePhysicalGearboxDrawsTheClassificationPerLossClass) {
+  // A 60 s user trace: 0 -> 50 km/h in 20 s, 20 s cruise, braked to rest in 15 s, 5 s standing. The pictures
+  // include the classification heat maps of the total and of every loss class, drive and coast (the data and
+  // gnuplot scripts are written even where gnuplot is missing).
+  std::string trace = "time_s,speed_kmh\n";
+  for (int t = 0; t <= 60; ++t) {
+    const double v = t <= 20 ? 2.5 * t : (t <= 40 ? 50.0 : (t <= 55 ? 50.0 - 50.0 * (t - 40) / 15.0 : 0.0));
+    trace += fmt::format("{},{}\n", t, v);
+  }
+  const auto path = write_temp("user_trace.csv", trace);
+  const auto dir = std::filesystem::temp_directory_path() / "edrive_cycle_plots";
+  std::filesystem::remove_all(dir);
+  const std::string json = (dir / "run.json").string();
+  std::filesystem::create_directories(dir);
+  const std::string cmd = fmt::format("'{}' cycle --cycle '{}' --json '{}' --plots '{}' --quiet > '{}' 2>&1", EDRIVE_CLI, path, json,
+                                      dir.string(), (dir / "out.txt").string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto j = nlohmann::json::parse(std::ifstream(json));
+  // 0.5 (20 s at mean 25 km/h) + 20 s x 50 + 15 s x 25 (trapezoids over 1 s samples) = 138.89 + 277.78 + 104.17 m.
+  EXPECT_NEAR(j["distance_km"].get<double>(), 0.52083, 0.005 * 0.52083);
+  EXPECT_LT(j["energy_J"]["relative_error"].get<double>(), 1e-5);
+  for (const char* cls : {"mesh", "bearings", "seals", "churning"})
+    for (const char* mode : {"drive", "coast"}) {
+      const auto f = dir / fmt::format("cycle_classification_{}_{}.dat", cls, mode);
+      EXPECT_TRUE(std::filesystem::exists(f)) << f;
+    }
+  EXPECT_TRUE(std::filesystem::exists(dir / "cycle_classification_drive.dat"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "cycle_classification_effects_drive.dat"));  // no energy: no picture
+}
+
 TEST(CycleCommand, BadCycleFileFailsWithFileAndLine) {
   const auto bad = write_temp("cli_bad.csv", "time_s,speed_kmh\n0,0\n1,5\n1,6\n");
   const auto out = (std::filesystem::temp_directory_path() / "edrive_cycle_cli_bad.txt").string();
