@@ -13,6 +13,8 @@ Driver::Driver(const ComponentContext& ctx, const DriverSpec& spec) : Element(ct
   T_f_ = parameter("T_f", "s", spec.T_f_s, Range::positive(), "command lag against drive-line oscillation (assumption)");
   b_cut_ = parameter("b_cut", "1", spec.b_cut, Range::positive(), "accelerate is cut above this brake command (erad2450.md: 1e-4)");
   c_eps_ = parameter("c_eps", "1", spec.c_eps, Range::positive(), "width of the smooth corners of the command law");
+  b_hold_ = parameter("b_hold", "1", spec.b_hold, Range::non_negative(), "brake command held while the target is at rest");
+  v_hold_ = parameter("v_hold", "m/s", spec.v_hold_m_s, Range::positive(), "target speed over which the standstill hold fades");
   m_eff_ = parameter("m_eff", "kg", spec.m_eff_kg, Range::non_negative(), "feed-forward effective mass incl. rotating parts");
   m_ = parameter("m", "kg", spec.m_kg, Range::non_negative(), "feed-forward vehicle mass (erad2450.md: 2500 kg)");
   g_ = parameter("g", "m/s2", spec.g_m_s2, Range::positive(), "gravitational acceleration");

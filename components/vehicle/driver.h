@@ -7,7 +7,8 @@
 //   feed-forward F_ff = m_eff a_ref + F_road(v_ref),  F_road = f_R m g tanh(v/v_eps) + 0.5 rho c_d A v |v|
 //                c_ff = F_ff / F_env(v) if F_ff >= 0 (F_env = min(F_drive_max, P_drive_max / |v|)),
 //                       F_ff / F_brake_max otherwise
-//   PI           c0 = c_ff + x_i;  c_a = c0 + K_acc e,  c_b = c0 + K_brk e
+//   PI           c0 = c_ff + x_i - b_hold exp(-(v_ref / v_hold)^2);  c_a = c0 + K_acc e,  c_b = c0 + K_brk e
+//                (the hold term: the brake stays pressed while the target is at rest)
 //                c = pos(c_a) - pos(-max(c_a, c_b)),  pos(x) = (x + sqrt(x^2 + c_eps^2)) / 2 (smooth max(x, 0))
 //                (the gain of the side the command is on, a dead band between the sides; when the car is slower
 //                than the target (e > 0) the brake side keeps the accelerate gain, so c is continuous; max(c_a, c_b)
@@ -38,6 +39,10 @@ struct DriverSpec {
   // Width of the smooth corners of the switching law (dead band, lag inputs) [1] (assumption: 0.1 % of the
   // command, 16.6 N of tractive force).
   double c_eps = 1e-3;
+  // Standstill hold (assumption): brake command b_hold while the target speed is 0, faded out as
+  // exp(-(v_ref / v_hold)^2). 0.1 = 2452 N, holds the car on slopes up to 10 %.
+  double b_hold = 0.1;
+  double v_hold_m_s = 0.1;
   // Feed-forward vehicle data (erad2450.md "Full vehicle"). m_eff = m + 4 J_w / r^2 + J_rotor i^2 / r^2
   // = 2500 + 4 * 1.8 / 0.336^2 + 0.072 * 8.895^2 / 0.336^2 = 2500 + 63.8 + 50.5 = 2614.2 kg.
   double m_eff_kg = 2614.2;
@@ -81,7 +86,11 @@ class Driver final : public Element<Driver> {
     const S f_env = lv(F_drive_max_) * av <= lv(P_drive_max_) ? S(lv(F_drive_max_)) : S(lv(P_drive_max_) / av);
     const S c_ff = f_ff >= 0.0 ? S(f_ff / f_env) : S(f_ff / lv(F_brake_max_));
     const S e = vr - vv;
-    const S c0 = c_ff + lv(x_i);
+    // Standstill hold: with the target at rest the driver keeps the brake pressed (b_hold, faded out within
+    // v_hold of v_ref = 0, a function of the target only), so the stopped car is held instead of balancing two
+    // pedals at the ~c_eps level of the smooth corners (which let it creep and cost the solver steps).
+    const S hold = lv(b_hold_) * exp(-square(vr / lv(v_hold_)));
+    const S c0 = c_ff + lv(x_i) - hold;
     const S c_a = c0 + lv(K_acc_) * e;
     const S c_b = c0 + lv(K_brk_) * e;
     // Dead band between the sides, smooth: c = pos(c_a) - pos(-max(c_a, c_b)), pos(x) = smooth max(x, 0) of width
@@ -105,7 +114,7 @@ class Driver final : public Element<Driver> {
   }
 
  private:
-  ParamRef K_acc_, K_brk_, K_i_, T_aw_, T_f_, b_cut_, c_eps_, m_eff_, m_, g_, f_R0_, f_R1_, c_d_, A_, rho_, v_eps_,
+  ParamRef K_acc_, K_brk_, K_i_, T_aw_, T_f_, b_cut_, c_eps_, b_hold_, v_hold_, m_eff_, m_, g_, f_R0_, f_R1_, c_d_, A_, rho_, v_eps_,
       F_drive_max_, P_drive_max_, F_brake_max_;
   EqRef integrator_, lag_a_, lag_b_;
 };

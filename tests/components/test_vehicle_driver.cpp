@@ -23,11 +23,12 @@ namespace edrive {
 namespace {
 
 // c_eps -> 0 gives the sharp switching law the closed-form checks below are written for; the default smooth
-// corners are checked on their own (SmoothCornersAtStandstillByHand).
-Result open_loop(double v_ref, double a_ref, double v, double t_end, double c_eps = 1e-12) {
+// corners are checked on their own (SmoothCornersAtStandstillByHand), as is the standstill hold (off here).
+Result open_loop(double v_ref, double a_ref, double v, double t_end, double c_eps = 1e-12, double b_hold = 0.0) {
   Model m("d");
   DriverSpec spec;
   spec.c_eps = c_eps;
+  spec.b_hold = b_hold;
   auto& drv = m.add<Driver>("driver", spec);
   auto& cr = m.add<Constant>("v_ref", v_ref, "m/s");
   auto& ca = m.add<Constant>("a_ref", a_ref, "m/s2");
@@ -103,6 +104,23 @@ TEST(VehicleDriver, SmoothCornersAtStandstillByHand) {
   const Result s = open_loop(10.0, 0.0, 11.0, 0.5, 1e-3);
   const double a = 0.3 - kCff, b = 0.2, T = 0.05;
   EXPECT_NEAR(test::at(s, "d.driver.brake", 0.5), a + b * 0.5 - b * T + (b * T - a) * std::exp(-0.5 / T), 2e-6);
+}
+
+TEST(VehicleDriver, HoldsTheBrakeWhileTheTargetIsAtRest) {
+  // v_ref = v = 0, the default hold b_hold = 0.1 (v_hold = 0.1 m/s) and corners c_eps = 1e-3: c0 = -0.1,
+  // c_a = c_b = -0.1, max(c_a, c_b) -> -0.1 + pos(0) = -0.0995; c = pos(-0.1) - pos(0.0995) with
+  // pos(x) = (x + sqrt(x^2 + 1e-6)) / 2: c = 2.4938e-6 - 0.099502 = -0.099500 (x_i stays 0: e = 0);
+  // brake B = pos(0.0995) = 0.099502, accelerate A = pos(-0.0995) = 2.51e-6, cut to 0 (B > b_cut).
+  const Result r = open_loop(0.0, 0.0, 0.0, 2.0, 1e-3, 0.1);
+  auto pos = [](double x) { return 0.5 * (x + std::sqrt(x * x + 1e-6)); };
+  const double c = pos(-0.1) - pos(-(-0.1 + pos(0.0)));
+  EXPECT_NEAR(c, -0.099500, 2e-6);
+  EXPECT_NEAR(test::at(r, "d.driver.brake", 2.0), pos(-c), 1e-9);
+  EXPECT_NEAR(test::at(r, "d.driver.brake", 2.0), 0.099502, 2e-6);
+  EXPECT_NEAR(test::at(r, "d.driver.accelerate", 2.0), 0.0, 1e-12);
+  // At v_ref = 0.5 m/s the hold has faded: 0.1 exp(-25) = 1.4e-12.
+  const Result moving = open_loop(0.5, 0.0, 0.5, 2.0, 1e-12, 0.1);
+  EXPECT_NEAR(test::at(moving, "d.driver.brake", 2.0), 0.0, 1e-9);
 }
 
 TEST(VehicleDriver, ClosedLoopTracksARampCruiseAndStopWithRegeneration) {
