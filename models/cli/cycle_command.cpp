@@ -190,7 +190,7 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
     pd.dwell = &r.dwell;
     const auto p = vehicle::plot_cycle(pd, o.plots);
     os << "  pictures: "
-       << (p.ok ? o.plots + "/cycle_speed_losses.png, cycle_temperatures.png, cycle_loss_shares.png, cycle_classification_{drive,coast}.png"
+       << (p.ok ? o.plots + "/cycle_speed_losses.png, cycle_temperatures.png, cycle_loss_shares.png, cycle_classification_[CLASS_]{drive,coast}.png"
                 : p.message)
        << "\n";
   }

@@ -11,6 +11,7 @@
 #include "lib/error.h"
 #include "models/diagnose/catalogue.h"
 #include "models/diagnose/gearbox_diagnosis.h"
+#include "models/thermal/effective_sample_size.h"
 
 namespace edrive::thermal {
 
@@ -29,7 +30,12 @@ const std::vector<diagnose::EffectInfo>& thermal_catalogue() {
 const diagnose::EffectInfo& time_series_effect(const std::string& id) {
   for (const auto& e : thermal_catalogue())
     if (e.id == id) return e;
-  return diagnose::catalogue_entry(id);  // throws InputError listing the loss catalogue
+  for (const auto& e : diagnose::map_catalogue())
+    if (e.id == id) return e;
+  std::string ids;
+  for (const auto* cat : {&diagnose::map_catalogue(), &thermal_catalogue()})
+    for (const auto& e : *cat) ids += (ids.empty() ? "" : ", ") + e.id;
+  throw InputError(fmt::format("unknown effect '{}' (the loss and thermal catalogues have: {})", id, ids));
 }
 
 std::vector<std::string> default_time_series_effects() {
@@ -152,7 +158,7 @@ double lag1(const Eigen::VectorXd& e, const std::vector<long>& starts) {
     const long a = starts[k], b = k + 1 < starts.size() ? starts[k + 1] : e.size();
     for (long i = a + 1; i < b; ++i) num += e(i) * e(i - 1);
   }
-  return den > 0.0 ? std::clamp(num / den, 0.0, 0.99) : 0.0;
+  return den > 0.0 ? clamped_lag1(num / den) : 0.0;
 }
 
 struct LinearFit {
@@ -169,7 +175,7 @@ LinearFit fit(const std::vector<RunData>& data, const std::vector<int>& cols, co
   const Eigen::VectorXd e = cols.empty() ? s.r : Eigen::VectorXd(s.r - s.X * f.beta);
   f.chi2 = e.squaredNorm();
   f.rho1 = lag1(e, s.run_start);
-  f.n_eff = std::max(1.0, static_cast<double>(f.n) * (1.0 - f.rho1) / (1.0 + f.rho1));
+  f.n_eff = effective_sample_size(static_cast<double>(f.n), f.rho1);
   if (!cols.empty()) {
     const Eigen::MatrixXd cov = (s.X.transpose() * s.X).completeOrthogonalDecomposition().pseudoInverse();
     const double dof = std::max(1.0, static_cast<double>(f.n) - static_cast<double>(cols.size()));
@@ -405,7 +411,7 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
     n = fa.n;
     h.fitted = alpha;
     h.rms_K = rms;
-    const double n_eff = std::max(1.0, static_cast<double>(n) * (1.0 - rho) / (1.0 + rho));
+    const double n_eff = effective_sample_size(static_cast<double>(n), rho);
     h.reaches_noise_floor = rms <= o.sigma_K * std::sqrt(1.0 + 2.33 * std::sqrt(2.0 / n_eff));
     rep.heat_transfer_only = h;
   }

@@ -15,6 +15,7 @@
 #include "lib/error.h"
 #include "models/diagnose/confounding.h"
 #include "models/diagnose/seeded_random.h"
+#include "models/thermal/effective_sample_size.h"
 
 namespace edrive::thermal {
 
@@ -412,8 +413,7 @@ IdentificationResult identify(const gearbox::GearboxSpec& spec, const std::vecto
   res.runs = problem.deviations(p);  // (from the kept evaluation)
   const RunDeviation pooled = deviation_stats(d, run_starts);
   res.lag1_autocorrelation = pooled.lag1_autocorrelation;
-  const double rho = std::clamp(res.lag1_autocorrelation, 0.0, 0.999);
-  res.n_eff = static_cast<double>(n) * (1.0 - rho) / (1.0 + rho);
+  res.n_eff = effective_sample_size(static_cast<double>(n), res.lag1_autocorrelation);
   res.se_inflation = std::sqrt(static_cast<double>(n) / res.n_eff);
 
   res.correlation.assign(k, std::vector<double>(k, 0.0));

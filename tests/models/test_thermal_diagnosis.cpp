@@ -131,6 +131,18 @@ TEST(ThermalDiagnosis, DISABLED_TransientRunSeparatesSealTemperatureLawFromPrelo
   EXPECT_LT(std::abs(rep.cos_between("seal_temp", "bearing_preload_temp")), 0.9);
 }
 
+TEST(ThermalDiagnosis, UnknownEffectIdListsBothCatalogues) {
+  EXPECT_EQ(time_series_effect("h_speed").id, "h_speed");
+  EXPECT_EQ(time_series_effect("windage_w3").id, "windage_w3");
+  try {
+    (void)time_series_effect("h_sped");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const char* id : {"h_sped", "windage_w3", "h_speed", "extra_mass"}) EXPECT_NE(what.find(id), std::string::npos) << what;
+  }
+}
+
 TEST(ThermalDiagnosis, RunWithoutMeasuredOilTemperatureIsANamedError) {
   BenchRun r = bench_programme();
   r.source = "no_oil.csv";
