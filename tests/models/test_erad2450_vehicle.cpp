@@ -204,7 +204,8 @@ TEST(Erad2450Vehicle, MapAndPhysicalGearboxWithinThreePercentOnTheWltc) {
 
 TEST(Erad2450Vehicle, CycleErrorsFallWithTheTolerance) {
   // The map-based WLTC at rtol 1e-6 (the reference) against the default run: the gearbox loss energy agrees to
-  // < 3e-4, the kinetic integration error falls below 1e-4, and the balance still closes.
+  // < 3e-4, the kinetic integration error falls below 1e-4, and the balance closes to the library's 1e-6
+  // standard (measured 3.5e-8; 4e-6 at the default rtol 1e-4).
   VehicleOptions o;
   o.gearbox = "map";
   o.loss_table = loss_table();
@@ -212,13 +213,15 @@ TEST(Erad2450Vehicle, CycleErrorsFallWithTheTolerance) {
   Erad2450Vehicle car(spec(), wltc(), o);
   const CycleResult ref = car.simulate();
   const CycleResult& def = wltc_run("map");
-  std::printf("[ WLTC map rtol 1e-6 ] %ld steps, wall %.3f s, loss %.4f Wh (default %.4f Wh, %+.2e), kinetic error %.2e (default %.2e)\n",
+  std::printf("[ WLTC map rtol 1e-6 ] %ld steps, wall %.3f s, loss %.4f Wh (default %.4f Wh, %+.2e), kinetic error %.2e (default %.2e), "
+              "balance %.2e (default %.2e)\n",
               ref.stats.steps, ref.wall_s, ref.loss_energy_Wh, def.loss_energy_Wh, def.loss_energy_Wh / ref.loss_energy_Wh - 1.0,
-              ref.energy.kinetic_integration_error, def.energy.kinetic_integration_error);
+              ref.energy.kinetic_integration_error, def.energy.kinetic_integration_error, ref.energy.relative_error,
+              def.energy.relative_error);
   EXPECT_NEAR(def.loss_energy_Wh / ref.loss_energy_Wh, 1.0, 3e-4);
   EXPECT_LT(ref.energy.kinetic_integration_error, 1e-4);
   EXPECT_LT(ref.energy.kinetic_integration_error, def.energy.kinetic_integration_error);
-  EXPECT_LT(ref.energy.relative_error, 1e-5);
+  EXPECT_LT(ref.energy.relative_error, 1e-6);
 }
 
 TEST(Erad2450Vehicle, NedcRunsWithThePhysicalGearbox) {
