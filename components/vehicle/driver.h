@@ -23,6 +23,7 @@
 // caller, e.g. the cycle's dv_ref/dt or a look-ahead difference. See docs/components/vehicle.md.
 #pragma once
 
+#include "components/vehicle/torque_power_limit.h"
 #include "lib/component.h"
 #include "lib/scalar_math.h"
 
@@ -83,7 +84,7 @@ class Driver final : public Element<Driver> {
     const S f_road = f_R * lv(m_) * lv(g_) * sgn + 0.5 * lv(rho_) * lv(c_d_) * lv(A_) * vr * vr * sgn;
     const S f_ff = lv(m_eff_) * lv(a_ref) + f_road;
     const S av = abs(vv);
-    const S f_env = lv(F_drive_max_) * av <= lv(P_drive_max_) ? S(lv(F_drive_max_)) : S(lv(P_drive_max_) / av);
+    const S f_env = vehicle::torque_power_limit(av, lv(F_drive_max_), lv(P_drive_max_));
     const S c_ff = f_ff >= 0.0 ? S(f_ff / f_env) : S(f_ff / lv(F_brake_max_));
     const S e = vr - vv;
     // Standstill hold: with the target at rest the driver keeps the brake pressed (b_hold, faded out within

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "components/vehicle/torque_power_limit.h"
 #include "lib/component.h"
 #include "lib/grid_table.h"
 #include "lib/scalar_math.h"
@@ -52,7 +53,7 @@ class EMachine final : public Element<EMachine> {
   // The envelope magnitude [N m] at speed |w| for (T_max, P_max), with the speed-limit fade.
   template <class S>
   S envelope(const S& aw, const S& T_max, const S& P_max, const S& w_max, const S& dw_fade) const {
-    S t = T_max * aw <= P_max ? S(T_max) : S(P_max / aw);
+    S t = vehicle::torque_power_limit(aw, T_max, P_max);
     const S fade = (w_max - aw) / dw_fade;
     if (fade < 1.0) t = fade > 0.0 ? S(t * fade) : S(0.0);
     return t;

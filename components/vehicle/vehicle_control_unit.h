@@ -16,6 +16,7 @@
 // clamped to [0, 1]. Min and clamp are exact value branches (continuous). See docs/components/vehicle.md.
 #pragma once
 
+#include "components/vehicle/torque_power_limit.h"
 #include "lib/component.h"
 #include "lib/scalar_math.h"
 
@@ -53,8 +54,8 @@ class VehicleControlUnit final : public Element<VehicleControlUnit> {
     const S a = clamp01(S(v(accelerate)));
     const S b = clamp01(S(v(brake)));
     const S aw = abs(v(w_m));
-    const S t_env = v(T_max_) * aw <= v(P_max_) ? S(v(T_max_)) : S(v(P_max_) / aw);
-    const S cap_m = v(T_max_gen_) * aw <= v(P_regen_max_) ? S(v(T_max_gen_)) : S(v(P_regen_max_) / aw);
+    const S t_env = vehicle::torque_power_limit(aw, v(T_max_), v(P_max_));
+    const S cap_m = vehicle::torque_power_limit(aw, v(T_max_gen_), v(P_regen_max_));
     const S cap = v(i_) * cap_m;
     const S t_dem = b * v(F_brake_max_) * v(r_wheel_);
     const S t_front = v(front_share_) * t_dem;
