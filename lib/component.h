@@ -136,6 +136,8 @@ class Component {
   // Messages a component wants the user to see once per run (e.g. a correlation used outside its validity
   // range). The tools print them after a run (Model::warnings()).
   virtual std::vector<std::string> warnings() const { return {}; }
+  // Forgets the recorded messages; the model calls it after its structural probe at assembly (random states).
+  virtual void clear_warnings() const {}
 
   // Called by the model at assembly.
   ComponentLayout& layout() { return layout_; }

@@ -397,6 +397,9 @@ void Model::build_patterns() {
       }
       (void)col;
     }
+    // The probe's random states are not a run: forget what they made the component record (e.g. a loss map
+    // "evaluated outside its grid" at a random temperature).
+    c.clear_warnings();
   }
   for (int col = 0; col < n_cols; ++col) unknowns_[static_cast<std::size_t>(col)].differential = uses_derivative[static_cast<std::size_t>(col)] != 0;
   structural_ = SparsePattern::from_entries(n_rows, n_cols, structural);

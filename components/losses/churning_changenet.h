@@ -88,6 +88,10 @@ class ChurningChangenet final : public Element<ChurningChangenet> {
   // The framework has no warning channel yet: the caller should route these to the user.
   std::vector<std::string> validity_warnings() const { return warnings_; }
   std::vector<std::string> warnings() const override { return warnings_; }
+  void clear_warnings() const override {
+    warnings_.clear();
+    warned_ = 0;
+  }
   void reset_validity_warnings() {
     warnings_.clear();
     warned_ = 0;

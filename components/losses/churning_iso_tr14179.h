@@ -56,6 +56,10 @@ class ChurningIsoTr14179 final : public Element<ChurningIsoTr14179> {
   // Messages recorded so far (each kind once). The framework has no warning channel yet: route them to the user.
   std::vector<std::string> validity_warnings() const { return warnings_; }
   std::vector<std::string> warnings() const override { return warnings_; }
+  void clear_warnings() const override {
+    warnings_.clear();
+    warned_ = 0;
+  }
   void reset_validity_warnings() {
     warnings_.clear();
     warned_ = 0;

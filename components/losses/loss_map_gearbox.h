@@ -30,6 +30,7 @@ class LossMapGearbox final : public Element<LossMapGearbox> {
   LossMapGearbox(const ComponentContext& ctx, double ratio, Table3D table, double w_eps_rad_s = 0.1);
   std::string type_name() const override;
   std::vector<std::string> warnings() const override;
+  void clear_warnings() const override { first_excursion_.clear(); }
 
   double ratio() const { return u_; }
   const Table3D& table() const { return *table_; }

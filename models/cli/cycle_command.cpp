@@ -82,38 +82,11 @@ void print_matrix(std::ostream& os, const vehicle::DwellClassification& d, const
     os << "\n";
   }
 }
-}  // namespace
-
-int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
-  const std::string model_path = o.model.empty() ? default_model() : o.model;
-  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(model_path);
-  const vehicle::DriveCycle cycle = vehicle::load_drive_cycle(o.cycle, EDRIVE_MODELS_DIR);
-  erad2450::VehicleOptions vo;
-  vo.gearbox = o.gearbox;
-  vo.ambient_C = o.ambient_C;
-  vo.start_temp_C = o.ambient_C;
-  vo.output_interval_s = o.interval_s;
-  vo.rear_tyre_slip = !o.rigid_wheels;
-  if (o.rtol > 0.0) vo.solver.rtol = o.rtol;
-  if (o.max_order > 0) vo.solver.max_order = o.max_order;
-  if (o.atol > 0.0) vo.solver.atol = o.atol;
-  for (const auto& kv : o.set) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw InputError(fmt::format("--set '{}': expected NAME=VALUE", kv));
-    try {
-      vo.parameters[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--set '{}': '{}' is not a number", kv, kv.substr(eq + 1)));
-    }
-  }
-  if (o.gearbox == "map" && !o.loss_table.empty()) vo.loss_table = thermal::read_loss_table(o.loss_table);
-  if (o.gearbox != "map" && o.gearbox != "physical")
-    throw InputError(fmt::format("--gearbox: '{}' is not one of physical, map", o.gearbox));
-  erad2450::Erad2450Vehicle car(spec, cycle, vo);
-  const erad2450::CycleResult r = car.simulate();
+// The terminal report: run, distance and tracking, energies, losses per class (and per source, the balance and the
+// classification tables unless --quiet).
+void print_report(std::ostream& os, const erad2450::CycleResult& r, const vehicle::DriveCycle& cycle, const CycleCommandOptions& o) {
   const auto& e = r.energy;
   const double kWh = 3.6e6;
-
   os << fmt::format("cycle run: {} ({:.0f} s, {:.3f} km, max {:.1f} km/h) with the eRAD2450 SUV, {} gearbox + thermal network, "
                     "ambient and start {:.0f} degC\n",
                     cycle_title(r.cycle), cycle.duration_s(), cycle.distance_km(), cycle.max_speed_kmh(), r.gearbox, o.ambient_C);
@@ -159,6 +132,135 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
       print_matrix(os, r.dwell, m, "total");
     }
   }
+}
+
+// What the pictures need: the traces per loss class, the temperatures, the shares, the classification.
+vehicle::CyclePlotData plot_data(const erad2450::CycleResult& r) {
+  vehicle::CyclePlotData pd;
+  pd.title = fmt::format("{}, {} gearbox", cycle_title(r.cycle), r.gearbox);
+  pd.time_s = r.time_s;
+  pd.v_ref_kmh = r.trace("v_ref_kmh");
+  pd.v_kmh = r.trace("v_kmh");
+  pd.class_loss_W["total"] = r.trace("loss_total_W");
+  for (const auto& [cls, Wh] : r.class_energy_Wh) {
+    std::vector<double> s(r.time_s.size(), 0.0);
+    for (std::size_t k = 0; k < r.loss_columns.size(); ++k)
+      if (r.loss_classes[k] == cls) {
+        const auto& tr = r.trace(r.loss_columns[k]);
+        for (std::size_t i = 0; i < s.size(); ++i) s[i] += tr[i];
+      }
+    pd.class_loss_W[cls] = std::move(s);
+  }
+  for (const char* node : {"steel", "oil", "housing"}) pd.temperatures_C.push_back({node, r.trace(fmt::format("T_{}_C", node))});
+  pd.class_share = r.class_share;
+  pd.dwell = &r.dwell;
+  return pd;
+}
+
+// The --json summary (the keys and every energy term, the classification, the solver statistics).
+nlohmann::json summary_json(const erad2450::CycleResult& r, const vehicle::DriveCycle& cycle) {
+  const auto& e = r.energy;
+  nlohmann::json j;
+  j["cycle"] = r.cycle;
+  j["cycle_source"] = cycle.source;
+  j["gearbox"] = r.gearbox;
+  j["duration_s"] = r.duration_s;
+  j["distance_km"] = r.distance_km;
+  j["cycle_distance_km"] = r.cycle_distance_km;
+  j["speed_rms_error_kmh"] = r.speed_rms_error_kmh;
+  j["speed_max_error_kmh"] = r.speed_max_error_kmh;
+  j["loss_energy_Wh"] = r.loss_energy_Wh;
+  nlohmann::json shares;
+  for (const char* cls : {"mesh", "churning", "bearings", "seals"}) {
+    auto it = r.class_share.find(cls);
+    shares[cls] = it == r.class_share.end() ? nlohmann::json(nullptr) : nlohmann::json(it->second);
+  }
+  for (const auto& [cls, s] : r.class_share)
+    if (!shares.contains(cls)) shares[cls] = s;
+  j["shares"] = shares;
+  j["class_energy_Wh"] = r.class_energy_Wh;
+  j["source_energy_Wh"] = r.source_energy_Wh;
+  j["mean_abs_output_torque_Nm"] = r.mean_abs_output_torque_Nm;
+  j["mean_output_speed_rpm"] = r.mean_output_speed_rpm;
+  j["oil_temp_min_C"] = r.oil_temp_min_C;
+  j["oil_temp_max_C"] = r.oil_temp_max_C;
+  j["oil_temp_end_C"] = r.oil_temp_end_C;
+  j["energy_J"] = {{"battery", e.battery_J},
+                   {"battery_discharge", e.battery_discharge_J},
+                   {"battery_regen", e.battery_regen_J},
+                   {"battery_loss", e.battery_loss_J},
+                   {"machine_loss", e.machine_loss_J},
+                   {"gearbox_loss", e.gearbox_loss_J},
+                   {"side_shaft_damping", e.side_shaft_damping_J},
+                   {"brake_front", e.brake_front_J},
+                   {"brake_rear", e.brake_rear_J},
+                   {"road_loss", e.road_loss_J},
+                   {"tyre_slip", e.tyre_slip_J},
+                   {"slope", e.slope_J},
+                   {"kinetic_change", e.kinetic_change_J},
+                   {"kinetic_change_states", e.kinetic_change_states_J},
+                   {"kinetic_integration_error", e.kinetic_integration_error},
+                   {"spring_change", e.spring_change_J},
+                   {"wheel_drive", e.wheel_drive_J},
+                   {"wheel_brake", e.wheel_brake_J},
+                   {"residual", e.residual_J},
+                   {"relative_error", e.relative_error}};
+  nlohmann::json cl;
+  cl["torque_edges_Nm"] = r.dwell.torque_edges_Nm;
+  cl["speed_edges_rpm"] = r.dwell.speed_edges_rpm;
+  cl["drive_Wh"] = r.dwell.drive.energy_Wh;
+  cl["coast_Wh"] = r.dwell.coast.energy_Wh;
+  cl["drive_dwell_s"] = r.dwell.drive.time_s;
+  cl["coast_dwell_s"] = r.dwell.coast.time_s;
+  j["classification"] = cl;
+  j["wall_s"] = r.wall_s;
+  j["steps"] = r.stats.steps;
+  j["solver"] = {{"steps", r.stats.steps},
+                 {"residual_evals", r.stats.residual_evals},
+                 {"jacobian_evals", r.stats.jacobian_evals},
+                 {"nonlinear_iters", r.stats.nonlinear_iters},
+                 {"error_test_fails", r.stats.error_test_fails}};
+  j["unknowns"] = r.unknowns;
+  return j;
+}
+
+// The command's options as vehicle options; --set NAME=VALUE and --gearbox are checked here.
+erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
+  erad2450::VehicleOptions vo;
+  vo.gearbox = o.gearbox;
+  vo.ambient_C = o.ambient_C;
+  vo.start_temp_C = o.ambient_C;
+  vo.output_interval_s = o.interval_s;
+  vo.rear_tyre_slip = !o.rigid_wheels;
+  if (o.rtol > 0.0) vo.solver.rtol = o.rtol;
+  if (o.max_order > 0) vo.solver.max_order = o.max_order;
+  if (o.atol > 0.0) vo.solver.atol = o.atol;
+  for (const auto& kv : o.set) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError(fmt::format("--set '{}': expected NAME=VALUE", kv));
+    try {
+      vo.parameters[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw InputError(fmt::format("--set '{}': '{}' is not a number", kv, kv.substr(eq + 1)));
+    }
+  }
+  if (o.gearbox == "map" && !o.loss_table.empty()) vo.loss_table = thermal::read_loss_table(o.loss_table);
+  if (o.gearbox != "map" && o.gearbox != "physical")
+    throw InputError(fmt::format("--gearbox: '{}' is not one of physical, map", o.gearbox));
+  return vo;
+}
+
+}  // namespace
+
+int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
+  const std::string model_path = o.model.empty() ? default_model() : o.model;
+  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(model_path);
+  const vehicle::DriveCycle cycle = vehicle::load_drive_cycle(o.cycle, EDRIVE_MODELS_DIR);
+  const erad2450::VehicleOptions vo = vehicle_options(o);
+  erad2450::Erad2450Vehicle car(spec, cycle, vo);
+  const erad2450::CycleResult r = car.simulate();
+
+  print_report(os, r, cycle, o);
   for (const auto& w : car.model().warnings()) os << "warning: " << w << "\n";
 
   if (!o.out.empty()) {
@@ -170,24 +272,7 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
     os << "  classification: " << o.classification << "\n";
   }
   if (!o.plots.empty()) {
-    vehicle::CyclePlotData pd;
-    pd.title = fmt::format("{}, {} gearbox", cycle_title(r.cycle), r.gearbox);
-    pd.time_s = r.time_s;
-    pd.v_ref_kmh = r.trace("v_ref_kmh");
-    pd.v_kmh = r.trace("v_kmh");
-    pd.class_loss_W["total"] = r.trace("loss_total_W");
-    for (const auto& [cls, Wh] : r.class_energy_Wh) {
-      std::vector<double> s(r.time_s.size(), 0.0);
-      for (std::size_t k = 0; k < r.loss_columns.size(); ++k)
-        if (r.loss_classes[k] == cls) {
-          const auto& tr = r.trace(r.loss_columns[k]);
-          for (std::size_t i = 0; i < s.size(); ++i) s[i] += tr[i];
-        }
-      pd.class_loss_W[cls] = std::move(s);
-    }
-    for (const char* node : {"steel", "oil", "housing"}) pd.temperatures_C.push_back({node, r.trace(fmt::format("T_{}_C", node))});
-    pd.class_share = r.class_share;
-    pd.dwell = &r.dwell;
+    const vehicle::CyclePlotData pd = plot_data(r);
     const auto p = vehicle::plot_cycle(pd, o.plots);
     os << "  pictures: "
        << (p.ok ? o.plots + "/cycle_speed_losses.png, cycle_temperatures.png, cycle_loss_shares.png, cycle_classification_[CLASS_]{drive,coast}.png"
@@ -195,67 +280,7 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
        << "\n";
   }
   if (!o.json.empty()) {
-    nlohmann::json j;
-    j["cycle"] = r.cycle;
-    j["cycle_source"] = cycle.source;
-    j["gearbox"] = r.gearbox;
-    j["duration_s"] = r.duration_s;
-    j["distance_km"] = r.distance_km;
-    j["cycle_distance_km"] = r.cycle_distance_km;
-    j["speed_rms_error_kmh"] = r.speed_rms_error_kmh;
-    j["speed_max_error_kmh"] = r.speed_max_error_kmh;
-    j["loss_energy_Wh"] = r.loss_energy_Wh;
-    nlohmann::json shares;
-    for (const char* cls : {"mesh", "churning", "bearings", "seals"}) {
-      auto it = r.class_share.find(cls);
-      shares[cls] = it == r.class_share.end() ? nlohmann::json(nullptr) : nlohmann::json(it->second);
-    }
-    for (const auto& [cls, s] : r.class_share)
-      if (!shares.contains(cls)) shares[cls] = s;
-    j["shares"] = shares;
-    j["class_energy_Wh"] = r.class_energy_Wh;
-    j["source_energy_Wh"] = r.source_energy_Wh;
-    j["mean_abs_output_torque_Nm"] = r.mean_abs_output_torque_Nm;
-    j["mean_output_speed_rpm"] = r.mean_output_speed_rpm;
-    j["oil_temp_min_C"] = r.oil_temp_min_C;
-    j["oil_temp_max_C"] = r.oil_temp_max_C;
-    j["oil_temp_end_C"] = r.oil_temp_end_C;
-    j["energy_J"] = {{"battery", e.battery_J},
-                     {"battery_discharge", e.battery_discharge_J},
-                     {"battery_regen", e.battery_regen_J},
-                     {"battery_loss", e.battery_loss_J},
-                     {"machine_loss", e.machine_loss_J},
-                     {"gearbox_loss", e.gearbox_loss_J},
-                     {"side_shaft_damping", e.side_shaft_damping_J},
-                     {"brake_front", e.brake_front_J},
-                     {"brake_rear", e.brake_rear_J},
-                     {"road_loss", e.road_loss_J},
-                     {"tyre_slip", e.tyre_slip_J},
-                     {"slope", e.slope_J},
-                     {"kinetic_change", e.kinetic_change_J},
-                     {"kinetic_change_states", e.kinetic_change_states_J},
-                     {"kinetic_integration_error", e.kinetic_integration_error},
-                     {"spring_change", e.spring_change_J},
-                     {"wheel_drive", e.wheel_drive_J},
-                     {"wheel_brake", e.wheel_brake_J},
-                     {"residual", e.residual_J},
-                     {"relative_error", e.relative_error}};
-    nlohmann::json cl;
-    cl["torque_edges_Nm"] = r.dwell.torque_edges_Nm;
-    cl["speed_edges_rpm"] = r.dwell.speed_edges_rpm;
-    cl["drive_Wh"] = r.dwell.drive.energy_Wh;
-    cl["coast_Wh"] = r.dwell.coast.energy_Wh;
-    cl["drive_dwell_s"] = r.dwell.drive.time_s;
-    cl["coast_dwell_s"] = r.dwell.coast.time_s;
-    j["classification"] = cl;
-    j["wall_s"] = r.wall_s;
-    j["steps"] = r.stats.steps;
-    j["solver"] = {{"steps", r.stats.steps},
-                   {"residual_evals", r.stats.residual_evals},
-                   {"jacobian_evals", r.stats.jacobian_evals},
-                   {"nonlinear_iters", r.stats.nonlinear_iters},
-                   {"error_test_fails", r.stats.error_test_fails}};
-    j["unknowns"] = r.unknowns;
+    const nlohmann::json j = summary_json(r, cycle);
     analysis::write_json(j, o.json);
   }
   return 0;
@@ -277,7 +302,7 @@ std::function<int()> add_cycle_command(CLI::App& app) {
   c->add_option("--plots", o->plots, "write pictures into this directory");
   c->add_flag("--rigid-wheels", o->rigid_wheels, "rear wheels rolling without slip (default: tyres with longitudinal slip)");
   c->add_option("--set", o->set, "parameter override NAME=VALUE (full name, e.g. vehicle.side_shaft_l.d=5); repeatable");
-  c->add_option("--rtol", o->rtol, "solver relative tolerance (default 1e-5)")->check(CLI::PositiveNumber);
+  c->add_option("--rtol", o->rtol, "solver relative tolerance (default 1e-4; 1e-6 for reference runs)")->check(CLI::PositiveNumber);
   c->add_option("--atol", o->atol, "solver absolute tolerance per unit of each variable's nominal scale")->check(CLI::PositiveNumber);
   c->add_option("--max-order", o->max_order, "highest BDF order of the solver (1..5)")->check(CLI::Range(1, 5));
   c->add_flag("--quiet", o->quiet, "short report");

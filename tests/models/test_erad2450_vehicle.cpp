@@ -336,6 +336,11 @@ TEST(CycleCommand, NedcWithTheMapGearboxWritesJsonTracesAndClassification) {
   std::getline(t, header);
   EXPECT_NE(header.find("time_s,v_ref_kmh,v_kmh"), std::string::npos);
   EXPECT_NE(header.find("loss_map_W"), std::string::npos);
+  // The map stays inside its grid on the NEDC; the assembly's structural probe (random states) used to leave a
+  // false "evaluated outside its grid" warning at T = -57 degC.
+  std::ifstream o((dir / "out.txt").string());
+  const std::string text((std::istreambuf_iterator<char>(o)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("outside its grid"), std::string::npos) << text;
 }
 
 TEST(CycleCommand, UserTraceWithThePhysicalGearboxDrawsTheClassificationPerLossClass) {
