@@ -1,4 +1,5 @@
 #include "models/cli/bench_commands.h"
+#include "models/cli/cli_common.h"
 #include "models/cli/cycle_command.h"
 #include "models/cli/thermal_command.h"
 
@@ -19,18 +20,12 @@
 #include "models/gearbox/gearbox_bench.h"
 #include "models/gearbox/gearbox_spec.h"
 
-#ifndef EDRIVE_MODELS_DIR
-#define EDRIVE_MODELS_DIR "models"
-#endif
-
 namespace edrive::cli {
 
 namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-std::string default_model() { return std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json"; }
-std::string default_measured() { return std::string(EDRIVE_MODELS_DIR) + "/erad2450/measured_loss_40C.csv"; }
 
 struct CommonOptions {
   std::string model = default_model();

@@ -1,4 +1,5 @@
 #include "models/cli/cycle_command.h"
+#include "models/cli/cli_common.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -17,15 +18,9 @@
 #include "models/vehicle/cycle_plots.h"
 #include "models/vehicle/drive_cycle.h"
 
-#ifndef EDRIVE_MODELS_DIR
-#define EDRIVE_MODELS_DIR "models"
-#endif
-
 namespace edrive::cli {
 
 namespace {
-std::string default_model() { return std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json"; }
-
 void write_traces(const erad2450::CycleResult& r, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw InputError(fmt::format("{}: cannot open for writing", path));
@@ -236,13 +231,8 @@ erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
   if (o.max_order > 0) vo.solver.max_order = o.max_order;
   if (o.atol > 0.0) vo.solver.atol = o.atol;
   for (const auto& kv : o.set) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw InputError(fmt::format("--set '{}': expected NAME=VALUE", kv));
-    try {
-      vo.parameters[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--set '{}': '{}' is not a number", kv, kv.substr(eq + 1)));
-    }
+    const auto [name, value] = parse_name_value(kv, "--set");
+    vo.parameters[name] = value;
   }
   if (o.gearbox == "map" && !o.loss_table.empty()) vo.loss_table = thermal::read_loss_table(o.loss_table);
   if (o.gearbox != "map" && o.gearbox != "physical")
@@ -255,7 +245,7 @@ erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
 int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
   const std::string model_path = o.model.empty() ? default_model() : o.model;
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(model_path);
-  const vehicle::DriveCycle cycle = vehicle::load_drive_cycle(o.cycle, EDRIVE_MODELS_DIR);
+  const vehicle::DriveCycle cycle = vehicle::load_drive_cycle(o.cycle, models_dir());
   const erad2450::VehicleOptions vo = vehicle_options(o);
   erad2450::Erad2450Vehicle car(spec, cycle, vo);
   const erad2450::CycleResult r = car.simulate();

@@ -1,4 +1,5 @@
 #include "models/cli/diagnose_command.h"
+#include "models/cli/cli_common.h"
 
 #include <chrono>
 #include <cmath>
@@ -23,17 +24,13 @@
 #include "models/gearbox/gearbox_spec.h"
 #include "models/gearbox/json_reader.h"
 
-#ifndef EDRIVE_MODELS_DIR
-#define EDRIVE_MODELS_DIR "models"
-#endif
-
 namespace edrive::cli {
 
 namespace {
 
 struct DiagnoseOptions {
-  std::string model = std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json";
-  std::string measured = std::string(EDRIVE_MODELS_DIR) + "/erad2450/measured_loss_40C.csv";
+  std::string model = default_model();
+  std::string measured = default_measured();
   std::string json, apply, plots, csv;
   std::vector<std::string> runs;  // temperature runs: the time-series diagnosis
   double sigma_K = 0.5;
@@ -198,7 +195,7 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
 }
 
 struct SynthOptions {
-  std::string model = std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json";
+  std::string model = default_model();
   std::string out = "synthetic.csv";
   std::vector<std::string> effects;  // id=beta
   std::vector<double> temps{40, 80};
@@ -216,15 +213,7 @@ int run_synthesize(const SynthOptions& o, std::ostream& os) {
   so.drop_fraction = o.drop;
   so.seed = o.seed;
   so.noise = o.noise;
-  for (const auto& e : o.effects) {
-    const auto eq = e.find('=');
-    if (eq == std::string::npos) throw InputError(fmt::format("--effect '{}': expected id=beta", e));
-    try {
-      so.hidden.emplace_back(e.substr(0, eq), std::stod(e.substr(eq + 1)));
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--effect '{}': beta is not a number", e));
-    }
-  }
+  for (const auto& e : o.effects) so.hidden.push_back(parse_name_value(e, "--effect", "beta"));
   if (!o.bump.empty()) {
     if (o.bump.size() != 3) throw InputError("--bump needs speed_rpm,temp_C,amplitude");
     so.bump = {true, o.bump[0], 0.25, o.bump[1], o.bump[2]};

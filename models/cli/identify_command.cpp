@@ -1,4 +1,5 @@
 #include "models/cli/identify_command.h"
+#include "models/cli/cli_common.h"
 
 #include <iostream>
 #include <memory>
@@ -12,15 +13,9 @@
 #include "models/thermal/synthetic_run.h"
 #include "models/thermal/thermal_identification.h"
 
-#ifndef EDRIVE_MODELS_DIR
-#define EDRIVE_MODELS_DIR "models"
-#endif
-
 namespace edrive::cli {
 
 namespace {
-
-std::string default_model() { return std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json"; }
 
 std::vector<thermal::FitParameter> parse_params(const std::string& spec) {
   if (spec == "alpha" || spec == "alpha+mass") return thermal::fit_parameter_set(spec);

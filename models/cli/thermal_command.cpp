@@ -1,4 +1,5 @@
 #include "models/cli/thermal_command.h"
+#include "models/cli/cli_common.h"
 
 #include <filesystem>
 #include <fstream>
@@ -17,15 +18,9 @@
 #include "models/thermal/loss_table.h"
 #include "models/thermal/thermal_bench.h"
 
-#ifndef EDRIVE_MODELS_DIR
-#define EDRIVE_MODELS_DIR "models"
-#endif
-
 namespace edrive::cli {
 
 namespace {
-std::string default_model() { return std::string(EDRIVE_MODELS_DIR) + "/erad2450/erad2450.json"; }
-
 void write_traces(const thermal::ThermalRunResult& r, const thermal::BenchRun& run, const std::string& path,
                   bool whitespace) {
   std::ofstream f(path);

@@ -83,7 +83,20 @@ TEST(CliErrors, UnknownHiddenEffectIsNamedAndNothingIsWritten) {
   std::filesystem::remove(out);
   expect_failure(run("synthesize --effect windag_w3=1 --out " + out), "unknown effect 'windag_w3' (the catalogue has: ");
   EXPECT_FALSE(std::filesystem::exists(out));
-  expect_failure(run("synthesize --effect windage_w3=abc --out " + out), "--effect 'windage_w3=abc': beta is not a number");
+  expect_failure(run("synthesize --effect windage_w3=abc --out " + out), "--effect 'windage_w3=abc': beta 'abc' is not a finite number");
+  expect_failure(run("synthesize --effect windage_w3=1.5x --out " + out), "--effect 'windage_w3=1.5x': beta '1.5x' is not a finite number");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// `cycle --set NAME=VALUE`: a value with trailing text, NaN, a missing name or '=', and an unknown parameter each
+// stop before the run with the option's text (or the parameter's name) in the message.
+TEST(CliErrors, CycleParameterOverridesAreCheckedBeforeTheRun) {
+  expect_failure(run("cycle --quiet --set vehicle.driver.K_acc=2x"), "--set 'vehicle.driver.K_acc=2x': value '2x' is not a finite number");
+  expect_failure(run("cycle --quiet --set vehicle.driver.K_acc=nan"), "--set 'vehicle.driver.K_acc=nan': value 'nan' is not a finite number");
+  expect_failure(run("cycle --quiet --set vehicle.driver.K_acc="), "--set 'vehicle.driver.K_acc=': value '' is not a finite number");
+  expect_failure(run("cycle --quiet --set =2"), "--set '=2': expected NAME=value");
+  expect_failure(run("cycle --quiet --set vehicle.driver.K_acc"), "--set 'vehicle.driver.K_acc': expected NAME=value");
+  expect_failure(run("cycle --quiet --set vehicle.driver.K_ac=2"), "vehicle.driver.K_ac");
 }
 
 TEST(CliErrors, UnknownCommandAndOptionFailCleanly) {
