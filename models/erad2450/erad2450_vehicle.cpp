@@ -43,6 +43,32 @@ double trapezoid(const std::vector<double>& t, const std::vector<double>& x) {
   for (std::size_t k = 1; k < t.size(); ++k) s += 0.5 * (x[k] + x[k - 1]) * (t[k] - t[k - 1]);
   return s;
 }
+// A body that stores kinetic energy: an Inertia, a wheel (RigidWheel or Tyre) or the VehicleBody, with its speed
+// port, the across name of that speed and the name of its inertia J [kg m2] or mass m [kg]. One list for the
+// kinetic work meters and for kinetic_energy_J(), so the two cannot disagree on which bodies count.
+struct InertialBody {
+  const Component* component = nullptr;
+  const RotaryPort* flange = nullptr;       // rotating bodies
+  const TranslationalPort* road = nullptr;  // the vehicle body
+  std::string speed, inertia;
+};
+
+std::vector<InertialBody> inertial_bodies(const Model& m) {
+  std::vector<InertialBody> out;
+  for (const auto& c : m.components()) {
+    const std::string& n = c->name();
+    if (const auto* in = dynamic_cast<const Inertia*>(c.get()))
+      out.push_back({in, &in->flange_a, nullptr, n + ".flange_a.w", n + ".J"});
+    else if (const auto* w = dynamic_cast<const RigidWheel*>(c.get()))
+      out.push_back({w, &w->hub, nullptr, n + ".hub.w", n + ".J"});
+    else if (const auto* t = dynamic_cast<const Tyre*>(c.get()))
+      out.push_back({t, &t->hub, nullptr, n + ".hub.w", n + ".J"});
+    else if (const auto* b = dynamic_cast<const VehicleBody*>(c.get()))
+      out.push_back({b, nullptr, &b->road, n + ".road.v", n + ".m"});
+  }
+  return out;
+}
+
 }  // namespace
 
 TransientOptions VehicleOptions::default_solver_options() {
@@ -269,33 +295,17 @@ Erad2450Vehicle::Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle
   names_.e_wheel_brake = wheel_split.name() + ".neg";
   names_.e_battery = battery.name() + ".E";
   // Kinetic work of every inertia, body and wheel (the bodies kinetic_energy_J() sums).
-  {
-    std::vector<std::pair<const Component*, vehicle::KineticWorkMeter*>> metered;
-    std::vector<const Component*> bodies;
-    for (const auto& c : m.components()) bodies.push_back(c.get());
-    for (const Component* c : bodies) {
-      using Motion = vehicle::KineticWorkMeter::Motion;
-      std::string local = c->name().substr(c->name().find('.') + 1);  // without the model's name
-      std::replace(local.begin(), local.end(), '.', '_');
-      const std::string meter_name = "e_kinetic_" + local;
-      if (const auto* in = dynamic_cast<const Inertia*>(c)) {
-        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
-        m.connect(k.flange, in->flange_a);
-        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
-      } else if (const auto* w = dynamic_cast<const RigidWheel*>(c)) {
-        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
-        m.connect(k.flange, w->hub);
-        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
-      } else if (const auto* t = dynamic_cast<const Tyre*>(c)) {
-        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Rotary, m.parameters().value(c->name() + ".J"));
-        m.connect(k.flange, t->hub);
-        names_.e_kinetic.push_back({c->name() + ".J", k.name() + ".J", k.name() + ".E"});
-      } else if (const auto* b = dynamic_cast<const VehicleBody*>(c)) {
-        auto& k = m.add<vehicle::KineticWorkMeter>(meter_name, Motion::Translational, m.parameters().value(c->name() + ".m"));
-        m.connect(k.road, b->road);
-        names_.e_kinetic.push_back({c->name() + ".m", k.name() + ".m", k.name() + ".E"});
-      }
-    }
+  for (const InertialBody& ib : inertial_bodies(m)) {
+    using Motion = vehicle::KineticWorkMeter::Motion;
+    std::string local = ib.component->name().substr(ib.component->name().find('.') + 1);  // without the model's name
+    std::replace(local.begin(), local.end(), '.', '_');
+    const double inertia = m.parameters().value(ib.inertia);
+    auto& k = m.add<vehicle::KineticWorkMeter>("e_kinetic_" + local, ib.flange ? Motion::Rotary : Motion::Translational, inertia);
+    if (ib.flange)
+      m.connect(k.flange, *ib.flange);
+    else
+      m.connect(k.road, *ib.road);
+    names_.e_kinetic.push_back({ib.inertia, k.name() + (ib.flange ? ".J" : ".m"), k.name() + ".E"});
   }
   if (!slip_power.empty()) {
     auto& slip = m.add<Sum>("tyre_slip_power");
@@ -357,20 +367,13 @@ std::vector<double> Erad2450Vehicle::output_times() const {
 
 void Erad2450Vehicle::collect_stored_energy_terms() {
   const auto& P = model_.parameters();
-  auto term = [&](const std::string& across_name, const std::string& parameter) {
-    const auto [col, f] = model_.across(across_name);
-    return QuadraticTerm{col, f, P.index_of(parameter)};
-  };
-  for (const auto& c : model_.components()) {
-    if (dynamic_cast<const Inertia*>(c.get()))
-      kinetic_terms_.push_back(term(c->name() + ".flange_a.w", c->name() + ".J"));
-    else if (dynamic_cast<const RigidWheel*>(c.get()) || dynamic_cast<const Tyre*>(c.get()))
-      kinetic_terms_.push_back(term(c->name() + ".hub.w", c->name() + ".J"));
-    else if (dynamic_cast<const VehicleBody*>(c.get()))
-      kinetic_terms_.push_back(term(c->name() + ".road.v", c->name() + ".m"));
-    else if (dynamic_cast<const SideShaft*>(c.get()))
-      spring_terms_.push_back({model_.index_of(c->name() + ".phi"), 1.0, P.index_of(c->name() + ".c")});
+  for (const InertialBody& body : inertial_bodies(model_)) {
+    const auto [col, f] = model_.across(body.speed);
+    kinetic_terms_.push_back({col, f, P.index_of(body.inertia)});
   }
+  for (const auto& c : model_.components())
+    if (dynamic_cast<const SideShaft*>(c.get()))
+      spring_terms_.push_back({model_.index_of(c->name() + ".phi"), 1.0, P.index_of(c->name() + ".c")});
 }
 
 double Erad2450Vehicle::stored_energy_J(const std::vector<QuadraticTerm>& terms, const double* y) const {
