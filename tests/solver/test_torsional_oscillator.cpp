@@ -13,11 +13,8 @@
 namespace edrive {
 namespace {
 
-TEST(DampedOscillator, MatchesClosedFormSolution) {
-  // J = 1 kg m2, c = 100 N m/rad, d = 2 N m s/rad: w_n = 10 rad/s, zeta = d / (2 sqrt(c J)) = 0.1,
-  // w_d = w_n sqrt(1 - zeta^2) = 9.9498744 rad/s. The spring runs from the inertia (a) to the housing (b),
-  // so phi_rel = -phi. Start: phi_rel = 0.1 rad (phi = -0.1), w = 0.
-  // phi(t) = exp(-zeta w_n t) (A cos w_d t + B sin w_d t), A = -0.1, B = zeta w_n A / w_d.
+// J = 1 kg m2 on a spring-damper c = 100 N m/rad, d = 2 N m s/rad to the housing, released at phi_rel = 0.1 rad.
+Result run_oscillator(const TransientOptions& opt, const std::vector<double>& times) {
   Model m("osc");
   auto& J = m.add<Inertia>("J", 1.0, 0.0);
   auto& sd = m.add<SpringDamper>("spring", 100.0, 2.0, 0.0, 0.1);
@@ -25,12 +22,19 @@ TEST(DampedOscillator, MatchesClosedFormSolution) {
   m.connect(J.flange_b, sd.flange_a);
   m.connect(sd.flange_b, ground.flange);
   m.assemble();
+  TransientSolver solver(m, opt);
+  return solver.simulate(0.0, times);
+}
 
+TEST(DampedOscillator, MatchesClosedFormSolution) {
+  // J = 1 kg m2, c = 100 N m/rad, d = 2 N m s/rad: w_n = 10 rad/s, zeta = d / (2 sqrt(c J)) = 0.1,
+  // w_d = w_n sqrt(1 - zeta^2) = 9.9498744 rad/s. The spring runs from the inertia (a) to the housing (b),
+  // so phi_rel = -phi. Start: phi_rel = 0.1 rad (phi = -0.1), w = 0.
+  // phi(t) = exp(-zeta w_n t) (A cos w_d t + B sin w_d t), A = -0.1, B = zeta w_n A / w_d.
   TransientOptions opt;
   opt.rtol = 1e-8;
   opt.atol = 1e-12;
-  TransientSolver solver(m, opt);
-  const Result r = solver.simulate(0.0, TransientSolver::grid(0.0, 3.0, 0.01));
+  const Result r = run_oscillator(opt, TransientSolver::grid(0.0, 3.0, 0.01));
 
   const double wn = 10.0, zeta = 0.1, wd = wn * std::sqrt(1.0 - zeta * zeta);
   const double A = -0.1, B = zeta * wn * A / wd;
@@ -52,15 +56,7 @@ TEST(DampedOscillator, MatchesClosedFormSolution) {
 // the answer stays within it), and a name the model does not have is an error naming it.
 TEST(DampedOscillator, PerUnknownAbsoluteToleranceAndOrderCap) {
   auto run = [](const TransientOptions& opt, long* steps) {
-    Model m("osc");
-    auto& J = m.add<Inertia>("J", 1.0, 0.0);
-    auto& sd = m.add<SpringDamper>("spring", 100.0, 2.0, 0.0, 0.1);
-    auto& ground = m.add<Fixed>("ground");
-    m.connect(J.flange_b, sd.flange_a);
-    m.connect(sd.flange_b, ground.flange);
-    m.assemble();
-    TransientSolver solver(m, opt);
-    const Result r = solver.simulate(0.0, {10.0});
+    const Result r = run_oscillator(opt, {10.0});
     *steps = r.stats.steps;
     return r.final_value("osc.spring.phi_rel");
   };
