@@ -1,0 +1,52 @@
+// The vehicle's energy meters against a hand calculation: a flywheel J = 2 kg m2 spun up from rest by a constant
+// 10 N m for 3 s. w(t) = (10 / 2) t, so w(3 s) = 15 rad/s and the kinetic energy J w^2 / 2 = 225 J; the work the
+// torque does, integral of 10 w dt = 10 * 5 * 3^2 / 2 = 225 J, is the same. The KineticWorkMeter (J w dw/dt)
+// and the ProductIntegrator (torque x speed) both integrate it.
+#include <gtest/gtest.h>
+
+#include "components/rotary/inertia.h"
+#include "components/rotary/speed_sensor.h"
+#include "components/rotary/torque_source.h"
+#include "components/signal/constant.h"
+#include "models/vehicle/energy_meters.h"
+#include "solver/transient_solver.h"
+
+namespace edrive::vehicle {
+namespace {
+
+TEST(VehicleEnergyMeters, KineticWorkOfASpunUpFlywheelByHand) {
+  Model m("fw");
+  auto& J = m.add<Inertia>("J", 2.0, 0.0);
+  auto& torque = m.add<TorqueSource>("drive");
+  auto& tau = m.add<Constant>("tau", 10.0, "N.m");
+  auto& speed = m.add<SpeedSensor>("speed");
+  auto& kinetic = m.add<KineticWorkMeter>("kinetic", KineticWorkMeter::Motion::Rotary, 2.0);
+  auto& work = m.add<ProductIntegrator>("work");
+  m.connect(tau.y, torque.tau);
+  m.connect(torque.flange, J.flange_a);
+  m.connect(J.flange_b, speed.flange);
+  m.connect(J.flange_b, kinetic.flange);
+  m.connect(tau.y, work.u1);
+  m.connect(speed.w, work.u2);
+  m.assemble();
+  TransientOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  TransientSolver solver(m, opt);
+  const Result r = solver.simulate(0.0, {1.0, 3.0});
+  EXPECT_NEAR(r.final_value("fw.J.flange_a.w"), 15.0, 1e-6);
+  EXPECT_NEAR(r.final_value("fw.kinetic.E"), 225.0, 1e-5);
+  EXPECT_NEAR(r.final_value("fw.work.y"), 225.0, 1e-5);
+  // At 1 s: w = 5 rad/s, E = 25 J.
+  EXPECT_NEAR(r.value(1, r.column_index("fw.kinetic.E")), 25.0, 1e-6);
+  // The meter takes no torque: the flywheel's speed is that of the torque alone (checked above) and the meter's
+  // inertia is only its copy: doubling it doubles the metered work, not the speed.
+  m.parameters().set("fw.kinetic.J", 4.0);
+  TransientSolver again(m, opt);
+  const Result r2 = again.simulate(0.0, {3.0});
+  EXPECT_NEAR(r2.final_value("fw.J.flange_a.w"), 15.0, 1e-6);
+  EXPECT_NEAR(r2.final_value("fw.kinetic.E"), 450.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace edrive::vehicle
