@@ -16,6 +16,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "lib/error.h"
+#include "solver/serial_vector_ops.h"
 
 namespace edrive {
 
@@ -332,6 +333,12 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   m.yp = N_VNew_Serial(n, m.ctx);
   m.id = N_VNew_Serial(n, m.ctx);
   m.atol = N_VNew_Serial(n, m.ctx);
+  // The library's serial kernels are built without optimisation (solver/serial_vector_ops.h); IDAS clones its
+  // work vectors from y, so these four cover every vector of the run.
+  for (N_Vector v : {m.y, m.yp, m.id, m.atol}) {
+    if (v == nullptr) throw SolverError(fmt::format("cannot allocate the solver's vectors ({} unknowns)", n));
+    use_optimised_serial_ops(v);
+  }
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y));
   std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(m.yp));
   const auto ids = model_.differential_ids();
