@@ -16,6 +16,8 @@ struct SolverStats {
   long error_test_fails = 0;
   int events = 0;
   int reinitialisations = 0;
+  // Corrector failures recovered by a restart from the last accepted step (TransientOptions::max_corrector_restarts).
+  int corrector_restarts = 0;
 };
 
 struct EventRecord {

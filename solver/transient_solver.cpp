@@ -435,8 +435,9 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     }
   };
   double t_next_out = output_times.empty() ? t0 + 1.0 : output_times.front();
-  auto calc_ic = [&](double t_from, double t_to) {
-    if (!options_.compute_initial_conditions) return;
+  // `always`: also when compute_initial_conditions is off (a corrector restart needs the consistent values).
+  auto calc_ic = [&](double t_from, double t_to, bool always = false) {
+    if (!options_.compute_initial_conditions && !always) return;
     const double tout1 = t_to > t_from ? t_to : t_from + 1e-3;
     const int flag = IDACalcIC(m.ida, IDA_YA_YDP_INIT, tout1);
     rethrow_callback_error();
@@ -475,12 +476,50 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     }
   };
   std::deque<double> recent_events;
+  double last_restart_t = -INFINITY;
   std::vector<int> roots(static_cast<std::size_t>(std::max(nroots, 1)));
   double t = t0;
   for (double tout : output_times) {
     while (t < tout) {
       const int flag = IDASolve(m.ida, tout, &t, m.y, m.yp, IDA_NORMAL);
       rethrow_callback_error();
+      if (flag == IDA_CONV_FAIL && result.stats.corrector_restarts < options_.max_corrector_restarts) {
+        // Restart from the last accepted step t_n: y_n and y'_n from IDAS's history (its interpolant at t_n; the
+        // failed step's iterates are discarded), then consistent algebraic unknowns and derivatives.
+        double t_n = t;
+        check(IDAGetCurrentTime(m.ida, &t_n), "IDAGetCurrentTime");
+        if (t_n <= last_restart_t) {
+          throw SolverError(describe_failure(model_, m.ida, m.cb, flag, tout) +
+                            fmt::format("; a restart from t = {:.9g} s did not get past it", t_n));
+        }
+        last_restart_t = t_n;
+        check(IDAGetDky(m.ida, t_n, 0, m.y), "IDAGetDky");
+        // y'_n: the interpolant's slope; before the first step of a (re)start there is none (IDA_BAD_K) and
+        // the last y' stays. IDACalcIC recomputes the differential derivatives anyway (it is a start guess).
+        if (IDAGetDky(m.ida, t_n, 1, m.yp) < 0) {
+          N_Vector yp_cur = nullptr;
+          if (IDAGetCurrentYp(m.ida, &yp_cur) >= 0 && yp_cur != nullptr) N_VScale(1.0, yp_cur, m.yp);
+        }
+        if (Ns > 0) {
+          check(IDAGetSensDky(m.ida, t_n, 0, m.yS), "IDAGetSensDky");
+          if (IDAGetSensDky(m.ida, t_n, 1, m.ypS) < 0)
+            for (int j = 0; j < Ns; ++j) N_VConst(0.0, m.ypS[j]);  // a start guess, as above
+        }
+        accumulate_stats();  // IDAReInit resets SUNDIALS' counters
+        check(IDAReInit(m.ida, t_n, m.y, m.yp), "IDAReInit");
+        if (Ns > 0) {
+          m.sens.valid = false;
+          check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
+        }
+        calc_ic(t_n, tout, true);
+        ++result.stats.corrector_restarts;
+        EventRecord ev;
+        ev.time = t_n;
+        ev.root = "corrector failure: restarted with consistent algebraic unknowns";
+        result.events.push_back(std::move(ev));
+        t = t_n;
+        continue;
+      }
       if (flag < 0) throw SolverError(describe_failure(model_, m.ida, m.cb, flag, tout));
       if (flag != IDA_ROOT_RETURN) break;
       check(IDAGetRootInfo(m.ida, roots.data()), "IDAGetRootInfo");

@@ -38,6 +38,14 @@ struct TransientOptions {
   int chatter_max_events = 50;
   double chatter_window_s = 1e-6;
   int max_events = 100000;
+  // Recovery from a corrector failure (IDA_CONV_FAIL: Newton's iteration fails at every step size down to
+  // IDAS's minimum): restart from the last accepted step with the algebraic unknowns and all derivatives made
+  // consistent again (IDAReInit + IDACalcIC, as after an event), at most this many times per run; each restart
+  // is counted in Result::stats.corrector_restarts and listed in Result::events. A second failure at the same
+  // time is an error. 0: a corrector failure is an error (default). For models with switching laws whose
+  // corners Newton's iterates can straddle while the accepted algebraic part drifts off its equations
+  // (the vehicle's driver/VCU/brake chain, docs/vehicle.md "Solver settings").
+  int max_corrector_restarts = 0;
 };
 
 // Forward sensitivities (opt-in, TransientSolver::enable_sensitivities).

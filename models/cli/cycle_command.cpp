@@ -85,8 +85,9 @@ void print_report(std::ostream& os, const erad2450::CycleResult& r, const vehicl
   os << fmt::format("cycle run: {} ({:.0f} s, {:.3f} km, max {:.1f} km/h) with the eRAD2450 SUV, {} gearbox + thermal network, "
                     "ambient and start {:.0f} degC\n",
                     cycle_title(r.cycle), cycle.duration_s(), cycle.distance_km(), cycle.max_speed_kmh(), r.gearbox, o.ambient_C);
-  os << fmt::format("  IDA + KLU: {} unknowns, {} steps, wall {:.3f} s (real-time factor {:.0f})\n", r.unknowns, r.stats.steps,
-                    r.wall_s, r.duration_s / std::max(r.wall_s, 1e-9));
+  os << fmt::format("  IDA + KLU: {} unknowns, {} steps, wall {:.3f} s (real-time factor {:.0f}){}\n", r.unknowns, r.stats.steps,
+                    r.wall_s, r.duration_s / std::max(r.wall_s, 1e-9),
+                    r.stats.corrector_restarts > 0 ? fmt::format(", {} corrector restart(s)", r.stats.corrector_restarts) : std::string());
   os << fmt::format("  distance {:.3f} km (trace {:.3f} km, {:+.3f} %); speed tracking: max |error| {:.3f} km/h, RMS {:.3f} km/h\n",
                     r.distance_km, r.cycle_distance_km, 100.0 * (r.distance_km / r.cycle_distance_km - 1.0), r.speed_max_error_kmh,
                     r.speed_rms_error_kmh);
@@ -214,7 +215,8 @@ nlohmann::json summary_json(const erad2450::CycleResult& r, const vehicle::Drive
                  {"residual_evals", r.stats.residual_evals},
                  {"jacobian_evals", r.stats.jacobian_evals},
                  {"nonlinear_iters", r.stats.nonlinear_iters},
-                 {"error_test_fails", r.stats.error_test_fails}};
+                 {"error_test_fails", r.stats.error_test_fails},
+                 {"corrector_restarts", r.stats.corrector_restarts}};
   j["unknowns"] = r.unknowns;
   return j;
 }

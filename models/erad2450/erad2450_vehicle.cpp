@@ -77,28 +77,49 @@ TransientOptions VehicleOptions::default_solver_options() {
   // the measured trade-off is in docs/performance.md):
   // - rtol 1e-4: the gearbox loss energy agrees with an rtol 1e-6 run to ~1e-4, the battery energy to ~6e-4
   //   (the kinetic work integration error, reported with every run); --rtol 1e-6 for reference runs.
-  // - absolute tolerances (default_absolute_tolerances(), applied in simulate() to the unknowns the variant has)
-  //   in each unknown's own unit where atol * nominal would resolve motion that carries no
-  //   energy: the side shafts' twist (a ~10 Hz mode with almost no damping: 0.03 N m s/rad against a critical
-  //   ~365) to 1e-4 rad = 1.1 N m of the 11 459 N m/rad shafts; the driver's commands and integrator to 1e-4
-  //   of full scale (the smooth corners leave them at ~1e-6 off their side, tracked to 1e-9 otherwise); the
-  //   machine torque lag to 0.06 N m (1e-4 of 626 N m); the brakes' normalised bristle states to 1e-3.
+  // - absolute tolerances in each unknown's own unit where atol * nominal would make IDAS resolve motion or
+  //   converge bookkeeping that carries no energy (applied in simulate() to the unknowns the variant has; the
+  //   figures and the step logs behind them are in docs/vehicle.md "Solver settings"):
+  //   by name (default_absolute_tolerances()): the side shafts' twist (a ~10 Hz mode with almost no damping:
+  //   0.03 N m s/rad against a critical ~365) to 1e-4 rad = 1.1 N m of the 11 459 N m/rad shafts; the driver's
+  //   states and commands to 1e-3 of full scale (0.6 N m of machine torque, 25 N of brake force; the speed loop
+  //   corrects what the command is off); the machine torque lag to 0.313 N m (5e-4 of 626 N m); the brakes'
+  //   normalised bristle states to 1e-3; the power sums of the energy meters to 1e-3 W;
+  //   by unit (default_unit_tolerances()): every power 1e-3 W (1.8 J over the 1800 s WLTC, 1e-7 of its 18 MJ
+  //   battery discharge), force and torque 1e-3 N / N m, speed 1e-5 rad/s and m/s, current 1e-4 A,
+  //   acceleration 1e-4 m/s2. With atol 1e-8 x nominal, Newton's convergence test waited for products like
+  //   tau w to settle to micro-watts and the error test resolved creep at 1e-8 rad/s near standstill.
   o.rtol = 1e-4;
   o.atol = 1e-8;
   // The cycle starts with every shaft at rest and all inputs zero: the algebraic torques then grow from zero, and
   // IDAS's error test at t0 fails at h ~ 1e-9 on their start derivatives unless they are left out of it
   // (IDASetSuppressAlg; sound for this index-1 DAE).
   o.suppress_algebraic_error_test = true;
+  // The driver -> VCU -> brake chain has switching corners (clamps at a released pedal's rest value 0, the
+  // brakes' max(T_cmd, 0)) that Newton's iterates straddle at a pedal change; rarely the accepted algebraic part
+  // then drifts off its equations and the corrector fails at every step size (seen once per few cycles at
+  // rtol 1e-4). A restart from the last accepted step with consistent algebraic unknowns recovers; the count is
+  // reported (docs/vehicle.md "Solver settings").
+  o.max_corrector_restarts = 100;
   return o;
 }
 
 std::map<std::string, double> VehicleOptions::default_absolute_tolerances() {
   std::map<std::string, double> a;
   for (const char* shaft : {"vehicle.side_shaft_l.phi", "vehicle.side_shaft_r.phi"}) a[shaft] = 1e-4;
-  for (const char* d : {"vehicle.driver.A", "vehicle.driver.B", "vehicle.driver.x_i"}) a[d] = 1e-4;
-  a["vehicle.machine.tau_lag"] = 0.0626;
+  for (const char* d : {"vehicle.driver.A", "vehicle.driver.B", "vehicle.driver.x_i", "vehicle.driver.accelerate", "vehicle.driver.brake"})
+    a[d] = 1e-3;
+  a["vehicle.machine.tau_lag"] = 0.313;
   for (const char* b : {"vehicle.brake_fl.z", "vehicle.brake_fr.z", "vehicle.brake_rl.z", "vehicle.brake_rr.z"}) a[b] = 1e-3;
+  // The meters' power sums (Sum blocks: their outputs carry no unit).
+  for (const char* p : {"vehicle.brake_front_power.y", "vehicle.brake_rear_power.y", "vehicle.side_shaft_damping.y", "vehicle.hub_power.y",
+                        "vehicle.tyre_slip_power.y"})
+    a[p] = 1e-3;
   return a;
+}
+
+std::map<std::string, double> VehicleOptions::default_unit_tolerances() {
+  return {{"W", 1e-3}, {"N", 1e-3}, {"N.m", 1e-3}, {"rad/s", 1e-5}, {"m/s", 1e-5}, {"A", 1e-4}, {"m/s2", 1e-4}};
 }
 
 double EnergyTerms::sum_of_terms_J() const {
@@ -455,6 +476,15 @@ CycleResult Erad2450Vehicle::simulate() {
     if (!solver_options.absolute_tolerances.count(name) &&
         std::any_of(us.begin(), us.end(), [&](const auto& u) { return u.name == name; }))
       solver_options.absolute_tolerances[name] = tol;
+  const auto by_unit = VehicleOptions::default_unit_tolerances();
+  for (const auto& u : us) {
+    const auto it = by_unit.find(u.unit);
+    if (it != by_unit.end() && !solver_options.absolute_tolerances.count(u.name)) solver_options.absolute_tolerances[u.name] = it->second;
+  }
+  // IDAS must not step over a feature of the trace: at standstill its steps grew to 24 s, and one stepped over a
+  // whole 18 s micro-trip (WLTC 512-530 s) that starts and ends at rest, so the car never drove it. The step is
+  // capped at the trace's shortest sample interval (1 s for WLTC and NEDC) unless solver.max_step is set.
+  if (!(solver_options.max_step > 0.0)) solver_options.max_step = cycle_.min_sample_interval_s();
   TransientSolver solver(model_, solver_options);
   const std::vector<double> y0 = initial_state();
   CycleResult out;

@@ -63,6 +63,8 @@ struct VehicleOptions {
   TransientOptions solver = default_solver_options();
   // Absolute tolerances per unknown the cycle runs use unless `solver` sets them (see the .cpp for why).
   static std::map<std::string, double> default_absolute_tolerances();
+  // Absolute tolerances per unit [in that unit] for the unknowns neither `solver` nor the list above names.
+  static std::map<std::string, double> default_unit_tolerances();
   static TransientOptions default_solver_options();
 };
 

@@ -125,6 +125,15 @@ DriveCycle load_drive_cycle(const std::string& name_or_file, const std::string& 
   return c;
 }
 
+double DriveCycle::min_sample_interval_s() const {
+  double dt = 0.0;
+  for (std::size_t k = 1; k < time_s.size(); ++k) {
+    const double d = time_s[k] - time_s[k - 1];
+    if (k == 1 || d < dt) dt = d;
+  }
+  return dt;
+}
+
 DriveCycle constant_speed_cycle(double speed_kmh, double duration_s, double slope_pct) {
   DriveCycle c;
   c.name = fmt::format("cruise {:g} km/h, {:g} %", speed_kmh, slope_pct);

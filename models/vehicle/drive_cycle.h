@@ -17,6 +17,8 @@ struct DriveCycle {
   std::vector<double> slope_pct;  // empty: flat road
   bool has_slope() const { return !slope_pct.empty(); }
   double duration_s() const { return time_s.empty() ? 0.0 : time_s.back() - time_s.front(); }
+  // Shortest interval between two samples [s] (0 with fewer than two samples).
+  double min_sample_interval_s() const;
   // Distance by the trapezoid rule on the samples [km] (the figure the regulations' tables integrate to).
   double distance_km() const;
   double max_speed_kmh() const;

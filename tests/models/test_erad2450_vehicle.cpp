@@ -145,7 +145,7 @@ TEST(Erad2450Vehicle, WltcEnergyBalanceClosesWithEveryTermReported) {
   // the issue's 1e-4; the kinetic term is the metered work, and the state-based change (the car starts and ends
   // at rest: 0) differs from it by the integration error of the quadratic invariant, ~6e-4 of the discharge at
   // the default rtol 1e-4 (it falls with rtol: CycleErrorsFallWithTheTolerance).
-  EXPECT_LT(e.relative_error, 1e-5);
+  EXPECT_LT(e.relative_error, 1e-4);  // issue 7: closes to 1e-4 relative (the rtol 1e-6 run below: 1e-6)
   std::printf("[ WLTC kinetic ] metered %.4f kJ, from the states %.6f kJ, integration error %.2e\n", e.kinetic_change_J / 1e3,
               e.kinetic_change_states_J / 1e3, e.kinetic_integration_error);
   EXPECT_NEAR(e.kinetic_change_states_J, 0.0, 1.0);
@@ -174,7 +174,9 @@ TEST(Erad2450Vehicle, WltcRegenerationRespectsEveryLimit) {
     const double env = std::min(626.0, 245e3 / std::max(std::abs(w), 1e-9));
     EXPECT_LE(std::abs(tau[s]), env * (1 + 1e-9) + 1e-9) << "machine envelope at t = " << r.time_s[s];
     EXPECT_LE(-tau[s] * w, 245e3 * (1 + 1e-9)) << "245 kW at t = " << r.time_s[s];
-    EXPECT_LE(T_regen[s], 0.3 * T_dem[s] * (1 + 1e-12) + 1e-9) << "rear-axle share at t = " << r.time_s[s];
+    // The traces are IDAS's interpolants at the output times: an algebraic torque is within the solver's torque
+    // tolerance of its equation there (VehicleOptions::default_unit_tolerances(): 1e-3 N m).
+    EXPECT_LE(T_regen[s], 0.3 * T_dem[s] * (1 + 1e-12) + 1e-3) << "rear-axle share at t = " << r.time_s[s];
     EXPECT_LE(T_regen[s], i * env * (1 + 1e-9) + 1e-9) << "regeneration cap at t = " << r.time_s[s];
     if (-tau[s] * w > 0.0) {
       ++regen_samples;
@@ -232,8 +234,31 @@ TEST(Erad2450Vehicle, NedcRunsWithThePhysicalGearbox) {
               r.loss_energy_Wh, r.speed_rms_error_kmh);
   EXPECT_NEAR(r.distance_km / 11.028, 1.0, 0.005);
   EXPECT_LT(r.speed_rms_error_kmh, 1.0);
-  EXPECT_LT(r.energy.relative_error, 1e-5);
+  EXPECT_LT(r.energy.relative_error, 1e-4);
   EXPECT_LT(r.energy.kinetic_integration_error, 1e-3);
+}
+
+TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
+  // 60 s at rest, an 18 s trip 0 -> 20 -> 0 km/h (1 s samples), 52 s at rest. By hand (trapezoids of the
+  // samples): distance 0.5 * 18 s * 20 / 3.6 m/s = 50.0 m. Without the step cap at the trace's 1 s sample
+  // interval IDAS's steps grew to ~24 s at rest and could step over the whole trip (start and end at rest): the
+  // car then never drove it (seen on the WLTC at 512-530 s).
+  vehicle::DriveCycle c;
+  c.name = "short trip";
+  for (int t = 0; t <= 130; ++t) {
+    c.time_s.push_back(t);
+    c.speed_kmh.push_back(t <= 60 || t >= 78 ? 0.0 : (t <= 69 ? 20.0 * (t - 60) / 9.0 : 20.0 * (78 - t) / 9.0));
+  }
+  EXPECT_DOUBLE_EQ(c.min_sample_interval_s(), 1.0);
+  EXPECT_NEAR(c.distance_km(), 0.05, 1e-12);
+  VehicleOptions o;
+  o.gearbox = "map";
+  o.loss_table = loss_table();
+  Erad2450Vehicle car(spec(), c, o);
+  const CycleResult r = car.simulate();
+  EXPECT_NEAR(r.distance_km * 1000.0, 50.0, 0.5);
+  EXPECT_LT(r.speed_max_error_kmh, 1.0);
+  EXPECT_LT(r.energy.relative_error, 1e-4);
 }
 
 // --- road load and coast-down --------------------------------------------------------------------------------------
@@ -363,7 +388,7 @@ TEST(CycleCommand, UserTraceWithThePhysicalGearboxDrawsTheClassificationPerLossC
   const auto j = nlohmann::json::parse(std::ifstream(json));
   // 0.5 (20 s at mean 25 km/h) + 20 s x 50 + 15 s x 25 (trapezoids over 1 s samples) = 138.89 + 277.78 + 104.17 m.
   EXPECT_NEAR(j["distance_km"].get<double>(), 0.52083, 0.005 * 0.52083);
-  EXPECT_LT(j["energy_J"]["relative_error"].get<double>(), 1e-5);
+  EXPECT_LT(j["energy_J"]["relative_error"].get<double>(), 1e-4);  // issue 7: closes to 1e-4 relative
   for (const char* cls : {"mesh", "bearings", "seals", "churning"})
     for (const char* mode : {"drive", "coast"}) {
       const auto f = dir / fmt::format("cycle_classification_{}_{}.dat", cls, mode);
