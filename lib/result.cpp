@@ -16,6 +16,11 @@ Result::Result(const Model& model) {
   }
 }
 
+void Result::reserve(std::size_t samples) {
+  times_.reserve(samples);
+  data_.reserve(samples * names_.size());
+}
+
 void Result::append(double t, const double* y) {
   times_.push_back(t);
   data_.insert(data_.end(), y, y + names_.size());

@@ -30,6 +30,8 @@ class Result {
  public:
   Result() = default;
   explicit Result(const Model& model);
+  // Room for `samples` rows (avoids regrowing the store during a run).
+  void reserve(std::size_t samples);
 
   void append(double t, const double* y);
   std::size_t num_samples() const { return times_.size(); }

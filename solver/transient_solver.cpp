@@ -461,6 +461,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   yp0_consistent_.assign(N_VGetArrayPointer(m.yp), N_VGetArrayPointer(m.yp) + n);
 
   Result result(model_);
+  result.reserve(output_times.size() + 1);
   result.append(t0, N_VGetArrayPointer(m.y));
   if (Ns > 0) record_sens(t0);
   auto accumulate_stats = [&]() {

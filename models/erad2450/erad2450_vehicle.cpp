@@ -84,22 +84,23 @@ TransientOptions VehicleOptions::default_solver_options() {
   //   0.03 N m s/rad against a critical ~365) to 1e-4 rad = 1.1 N m of the 11 459 N m/rad shafts; the driver's
   //   states and commands to 1e-3 of full scale (0.6 N m of machine torque, 25 N of brake force; the speed loop
   //   corrects what the command is off); the machine torque lag to 0.313 N m (5e-4 of 626 N m); the brakes'
-  //   normalised bristle states to 1e-3; the power sums of the energy meters to 1e-3 W;
-  //   by unit (default_unit_tolerances()): every power 1e-3 W (1.8 J over the 1800 s WLTC, 1e-7 of its 18 MJ
-  //   battery discharge), force and torque 1e-3 N / N m, speed 1e-5 rad/s and m/s, current 1e-4 A,
-  //   acceleration 1e-4 m/s2. With atol 1e-8 x nominal, Newton's convergence test waited for products like
-  //   tau w to settle to micro-watts and the error test resolved creep at 1e-8 rad/s near standstill.
+  //   normalised bristle states to 1e-3; the power sums of the energy meters to 0.1 W;
+  //   by unit (default_unit_tolerances()): every power 0.1 W (at most 180 J over the 1800 s WLTC, 1e-5 of its
+  //   18 MJ battery discharge, per meter; measured closure 1e-5), force and torque 1e-3 N / N m, speed 1e-5 rad/s
+  //   and m/s, current 1e-4 A, acceleration 1e-4 m/s2. With atol 1e-8 x nominal, Newton's convergence test
+  //   waited for products like tau w to settle to micro-watts and the error test resolved creep at 1e-8 rad/s
+  //   near standstill.
   o.rtol = 1e-4;
   o.atol = 1e-8;
   // The cycle starts with every shaft at rest and all inputs zero: the algebraic torques then grow from zero, and
   // IDAS's error test at t0 fails at h ~ 1e-9 on their start derivatives unless they are left out of it
   // (IDASetSuppressAlg; sound for this index-1 DAE).
   o.suppress_algebraic_error_test = true;
-  // The driver -> VCU -> brake chain has switching corners (clamps at a released pedal's rest value 0, the
-  // brakes' max(T_cmd, 0)) that Newton's iterates straddle at a pedal change; rarely the accepted algebraic part
-  // then drifts off its equations and the corrector fails at every step size (seen once per few cycles at
-  // rtol 1e-4). A restart from the last accepted step with consistent algebraic unknowns recovers; the count is
-  // reported (docs/vehicle.md "Solver settings").
+  // The driver -> VCU -> brake chain has switching corners (the brakes' max(T_cmd, 0) at a released pedal, the
+  // commands' upper clamp, the regeneration cap) that Newton's iterates can straddle at a pedal change; rarely the
+  // accepted algebraic part then drifts off its equations and the corrector fails at every step size (seen about
+  // once per two cycles at rtol 1e-4, at brake releases). A restart from the last accepted step with consistent
+  // algebraic unknowns recovers; the count is reported (docs/vehicle.md "Solver settings").
   o.max_corrector_restarts = 100;
   return o;
 }
@@ -114,12 +115,12 @@ std::map<std::string, double> VehicleOptions::default_absolute_tolerances() {
   // The meters' power sums (Sum blocks: their outputs carry no unit).
   for (const char* p : {"vehicle.brake_front_power.y", "vehicle.brake_rear_power.y", "vehicle.side_shaft_damping.y", "vehicle.hub_power.y",
                         "vehicle.tyre_slip_power.y"})
-    a[p] = 1e-3;
+    a[p] = 0.1;
   return a;
 }
 
 std::map<std::string, double> VehicleOptions::default_unit_tolerances() {
-  return {{"W", 1e-3}, {"N", 1e-3}, {"N.m", 1e-3}, {"rad/s", 1e-5}, {"m/s", 1e-5}, {"A", 1e-4}, {"m/s2", 1e-4}};
+  return {{"W", 0.1}, {"N", 1e-3}, {"N.m", 1e-3}, {"rad/s", 1e-5}, {"m/s", 1e-5}, {"A", 1e-4}, {"m/s2", 1e-4}};
 }
 
 double EnergyTerms::sum_of_terms_J() const {

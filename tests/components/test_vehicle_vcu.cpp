@@ -3,6 +3,7 @@
 // regeneration within the rear share and 245 kW, machine 626 N m; total ratio 8.895).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "components/signal/constant.h"
@@ -92,13 +93,45 @@ TEST(VehicleControlUnit, RegenerationFadesAtStandstill) {
   expect_limits(s, 0.0);
 }
 
+TEST(VehicleControlUnit, RegenerationFadesAsTheSquareOfTanhAtLowSpeed) {
+  // b = 0.5 at v = 0.25 m/s (w_m = 0.25 * 8.895 / 0.336 = 6.618304 rad/s): f = tanh(0.25 / 0.5) = 0.4621172,
+  // f^2 = 0.2135523. Rear share 1236.06 N m < cap -> T_regen = 1236.06 * 0.2135523 = 263.9633 N m, machine
+  // -263.9633 / 8.895 = -29.67547 N m, rear friction per wheel 0.5 * 1236.06 * (1 - 0.2135523) = 486.0483 N m.
+  const double w = 0.25 * 8.895 / 0.336;
+  const double f = std::tanh(0.5);
+  const Split s = vcu(0.0, 0.5, w);
+  EXPECT_NEAR(f * f, 0.2135523, 1e-7);
+  EXPECT_NEAR(s.regen, 263.9633, 1e-3);
+  EXPECT_NEAR(s.req, -29.67547, 1e-4);
+  EXPECT_NEAR(s.rear, 486.0483, 1e-3);
+  expect_limits(s, w);
+  // Reversing: the machine's torque changes sign with the direction of travel (f |f|), the magnitude does not.
+  const Split back = vcu(0.0, 0.5, -w);
+  EXPECT_NEAR(back.req, 29.67547, 1e-4);
+  EXPECT_NEAR(back.regen, 263.9633, 1e-3);
+}
+
+TEST(VehicleControlUnit, RearFrictionIsExactlyZeroWhileRegenerationCoversTheRearShare) {
+  // Above v = 18.9 m/s (w_m = 500 rad/s, v / v_fade = 37.8) tanh(v / v_fade) = 1 in double, so T_rear (1 - f^2) is
+  // exactly 0 (not rounding noise around 0, where the brakes' max(T_cmd, 0) would switch slopes under Newton's
+  // iterates); below, it is 1 - tanh^2 > 0 of the rear share (7.55 m/s: 4 exp(-30.2) = 3e-13), never negative.
+  for (double b : {1e-6, 0.01, 0.1, 0.5}) {
+    for (double w : {500.0, 1000.0}) EXPECT_EQ(vcu(0.0, b, w).rear, 0.0) << "b = " << b << ", w_m = " << w;
+    const Split slow = vcu(0.0, b, 200.0);
+    EXPECT_GE(slow.rear, 0.0);
+    EXPECT_LT(slow.rear, 1e-12 * slow.demand);
+  }
+  // A released pedal's command just below 0 is not clamped (no kink at the rest value): demand -8.2404 N m.
+  EXPECT_NEAR(vcu(0.0, -1e-3, 500.0).demand, -8.2404, 1e-9);
+}
+
 TEST(VehicleControlUnit, AccelerateScalesTheEnvelope) {
   // a = 0.5 at 1000 rad/s: 0.5 * 245e3 / 1000 = 122.5 N m; at 200 rad/s: 0.5 * 626 = 313 N m. No brakes.
   const Split s = vcu(0.5, 0.0, 1000.0);
   EXPECT_NEAR(s.req, 122.5, 1e-9);
   EXPECT_NEAR(s.front + s.rear + s.regen, 0.0, 1e-12);
   EXPECT_NEAR(vcu(0.5, 0.0, 200.0).req, 313.0, 1e-9);
-  // Commands beyond 0..1 are clamped.
+  // Commands above 1 act as 1.
   EXPECT_NEAR(vcu(1.5, 0.0, 200.0).req, 626.0, 1e-9);
 }
 

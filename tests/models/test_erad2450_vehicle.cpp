@@ -175,8 +175,10 @@ TEST(Erad2450Vehicle, WltcRegenerationRespectsEveryLimit) {
     EXPECT_LE(std::abs(tau[s]), env * (1 + 1e-9) + 1e-9) << "machine envelope at t = " << r.time_s[s];
     EXPECT_LE(-tau[s] * w, 245e3 * (1 + 1e-9)) << "245 kW at t = " << r.time_s[s];
     // The traces are IDAS's interpolants at the output times: an algebraic torque is within the solver's torque
-    // tolerance of its equation there (VehicleOptions::default_unit_tolerances(): 1e-3 N m).
-    EXPECT_LE(T_regen[s], 0.3 * T_dem[s] * (1 + 1e-12) + 1e-3) << "rear-axle share at t = " << r.time_s[s];
+    // tolerance of its equation there (VehicleOptions::default_unit_tolerances(): 1e-3 N m). A released pedal's
+    // demand may dip below 0 within the command tolerance (1e-3 of 8240 N m; the VCU does not clamp at 0).
+    EXPECT_LE(T_regen[s], 0.3 * std::max(T_dem[s], 0.0) * (1 + 1e-12) + 1e-3) << "rear-axle share at t = " << r.time_s[s];
+    EXPECT_GE(T_dem[s], -8.3) << "brake demand at t = " << r.time_s[s];
     EXPECT_LE(T_regen[s], i * env * (1 + 1e-9) + 1e-9) << "regeneration cap at t = " << r.time_s[s];
     if (-tau[s] * w > 0.0) {
       ++regen_samples;
