@@ -11,6 +11,8 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "solver/serial_vector_ops.h"
+
 namespace edrive::bench {
 
 namespace {
@@ -200,6 +202,9 @@ HandCodedChainResult run_hand_coded_chain(const HandCodedChainSpec& spec, const 
   m.yp = N_VNew_Serial(n, m.ctx);
   m.id = N_VNew_Serial(n, m.ctx);
   m.atol = N_VNew_Serial(n, m.ctx);
+  // The same vector kernels as the framework's solver (solver/serial_vector_ops.h), so the comparison measures
+  // the framework, not the Debian build's unoptimised N_Vector kernels.
+  for (N_Vector v : {m.y, m.yp, m.id, m.atol}) edrive::use_optimised_serial_ops(v);
   double* y = N_VGetArrayPointer(m.y);
   N_VConst(0.0, m.y);
   N_VConst(0.0, m.yp);
