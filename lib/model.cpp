@@ -455,6 +455,7 @@ void Model::assemble_impl(bool check) {
   build_nodes_and_indices();
   build_patterns();
   if (check) check_structure();
+  build_flat_layout();
   std::size_t max_local = 0;
   for (const auto& c : components_)
     max_local = std::max(max_local, static_cast<std::size_t>(c->num_slots() * (2 + c->num_rows()) + c->num_rows()));
@@ -483,38 +484,78 @@ void Model::gather(const Component& c, const double* y, const double* yp, double
   }
 }
 
-void Model::residual(double t, const double* y, const double* yp, double* F) const {
-  const int n = static_cast<int>(equations_.size());
-  std::fill(F, F + n, 0.0);
-  double* buf = scratch_.data();
+void Model::build_flat_layout() {
+  flat_.clear();
+  flat_cols_.clear();
+  flat_rows_.clear();
+  flat_jac_pos_.clear();
+  flat_factors_.clear();
   for (const auto& cp : components_) {
-    const Component& c = *cp;
-    const ComponentLayout& L = c.layout();
-    const std::size_t ns = L.col_of_slot.size();
+    const ComponentLayout& L = cp->layout();
+    flat_.push_back({cp.get(), static_cast<int>(flat_cols_.size()), static_cast<int>(L.col_of_slot.size()),
+                     static_cast<int>(flat_rows_.size()), static_cast<int>(L.row_of_local.size()),
+                     static_cast<int>(flat_jac_pos_.size()), L.param_base, L.mode_base});
+    flat_cols_.insert(flat_cols_.end(), L.col_of_slot.begin(), L.col_of_slot.end());
+    flat_factors_.insert(flat_factors_.end(), L.factor_of_slot.begin(), L.factor_of_slot.end());
+    flat_rows_.insert(flat_rows_.end(), L.row_of_local.begin(), L.row_of_local.end());
+    flat_jac_pos_.insert(flat_jac_pos_.end(), L.jac_pos.begin(), L.jac_pos.end());
+  }
+  const std::size_t n = equations_.size();
+  row_source_ptr_.assign(n + 1, 0);
+  for (int r : flat_rows_) ++row_source_ptr_[static_cast<std::size_t>(r) + 1];
+  for (std::size_t i = 0; i < n; ++i) row_source_ptr_[i + 1] += row_source_ptr_[i];
+  row_source_.assign(flat_rows_.size(), 0);
+  std::vector<int> next(row_source_ptr_.begin(), row_source_ptr_.end() - 1);
+  for (std::size_t k = 0; k < flat_rows_.size(); ++k) row_source_[static_cast<std::size_t>(next[static_cast<std::size_t>(flat_rows_[k])]++)] = static_cast<int>(k);
+  flat_local_r_.assign(flat_rows_.size(), 0.0);
+}
+
+void Model::residual(double t, const double* y, const double* yp, double* F) const {
+  double* buf = scratch_.data();
+  const int* cols = flat_cols_.data();
+  const double* factors = flat_factors_.data();
+  double* local_r = flat_local_r_.data();
+  for (const FlatComponent& e : flat_) {
+    const int ns = e.num_slots;
     double* ly = buf;
     double* lyp = buf + ns;
-    double* lr = buf + 2 * ns;
-    gather(c, y, yp, ly, lyp);
-    c.local_residual(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base, lr);
-    for (std::size_t i = 0; i < L.row_of_local.size(); ++i) F[L.row_of_local[i]] += lr[i];
+    const int* col = cols + e.slot_begin;
+    const double* f = factors + e.slot_begin;
+    for (int s = 0; s < ns; ++s) {
+      ly[s] = f[s] * y[col[s]];
+      lyp[s] = f[s] * yp[col[s]];
+    }
+    e.component->local_residual(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, local_r + e.row_begin);
+  }
+  // F_i = sum of its sources in component order (the same sum, in the same order, as adding them one by one).
+  const std::size_t n = equations_.size();
+  const int* ptr = row_source_ptr_.data();
+  const int* src = row_source_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (int k = ptr[i]; k < ptr[i + 1]; ++k) sum += local_r[src[k]];
+    F[i] = sum;
   }
 }
 
 void Model::jacobian(double t, const double* y, const double* yp, double cj, double* data) const {
   std::fill(data, data + pattern_.nnz(), 0.0);
   double* buf = scratch_.data();
-  for (const auto& cp : components_) {
-    const Component& c = *cp;
-    const ComponentLayout& L = c.layout();
-    const std::size_t ns = L.col_of_slot.size();
+  for (const FlatComponent& e : flat_) {
+    const int ns = e.num_slots;
     double* ly = buf;
     double* lyp = buf + ns;
     double* lj = buf + 2 * ns;
-    gather(c, y, yp, ly, lyp);
-    c.local_jacobian(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base, 1.0, cj, lj);
-    const std::size_t nr = L.row_of_local.size();
-    for (std::size_t i = 0; i < nr; ++i)
-      for (std::size_t s = 0; s < ns; ++s) data[L.jac_pos[i * ns + s]] += L.factor_of_slot[s] * lj[i * ns + s];
+    const int* col = flat_cols_.data() + e.slot_begin;
+    const double* f = flat_factors_.data() + e.slot_begin;
+    for (int s = 0; s < ns; ++s) {
+      ly[s] = f[s] * y[col[s]];
+      lyp[s] = f[s] * yp[col[s]];
+    }
+    e.component->local_jacobian(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, 1.0, cj, lj);
+    const int* pos = flat_jac_pos_.data() + e.jac_begin;
+    for (int i = 0; i < e.num_rows; ++i)
+      for (int s = 0; s < ns; ++s) data[pos[i * ns + s]] += f[s] * lj[i * ns + s];
   }
 }
 

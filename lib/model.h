@@ -117,6 +117,24 @@ class Model : public System {
   void build_patterns();
   void check_structure() const;
   void gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const;
+  void build_flat_layout();
+
+  // Every component's layout copied into contiguous arrays at assembly, in component order, for the
+  // residual/Jacobian loops: they then read one stream instead of three heap vectors per component
+  // (docs/performance.md "Where the time goes").
+  struct FlatComponent {
+    const Component* component;
+    int slot_begin, num_slots, row_begin, num_rows, jac_begin, param_base, mode_base;
+  };
+  std::vector<FlatComponent> flat_;
+  std::vector<int> flat_cols_, flat_rows_, flat_jac_pos_;
+  std::vector<double> flat_factors_;
+  // The residual's assembly transposed: for equation row i, the local rows (indices into flat_local_r_) that add
+  // to it, in component order. The components first write all their local residuals, then each row sums its
+  // sources in a register: scattering F[row] += r component by component made every node-balance row a chain of
+  // dependent loads and stores (half of Model::residual's time on the chain benchmark).
+  std::vector<int> row_source_ptr_, row_source_;
+  mutable std::vector<double> flat_local_r_;
 
   ParameterSet params_;
   std::vector<std::unique_ptr<Component>> components_;
