@@ -53,8 +53,8 @@ struct VehicleOptions {
   double brake_w_d_rad_s = 0.1;
   // Driver's accelerate-cut width b_cut [1] (component default 1e-4 = erad2450.md: "the accelerate command is cut
   // when braking exceeds 1e-4"). 0.01 here (accelerate fades out over the first 1 % of brake, 245 N): with 1e-4
-  // the fade takes ~50 us at a brake onset and the physical-gearbox WLTC run stops there (IDA_CONV_FAIL at
-  // t = 150.5 s, h ~ 1e-8); see docs/vehicle.md. The data value stays available (b_cut = 1e-4 here or --set).
+  // the fade takes ~50 us at a brake onset; the runs complete (since session 4) but take 27 % more steps, see
+  // docs/vehicle.md. The data value stays available (b_cut = 1e-4 here or --set).
   double driver_b_cut = 0.01;
   // Driver's command lag T_f [s] (the component default 0.05 s, an assumption).
   double driver_T_f_s = 0.05;
