@@ -231,7 +231,11 @@ erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
   vo.rear_tyre_slip = !o.rigid_wheels;
   if (o.rtol > 0.0) vo.solver.rtol = o.rtol;
   if (o.max_order > 0) vo.solver.max_order = o.max_order;
-  if (o.atol > 0.0) vo.solver.atol = o.atol;
+  if (o.atol > 0.0) {
+    // One tolerance for all: the per-name and per-unit defaults would otherwise override it almost everywhere.
+    vo.solver.atol = o.atol;
+    vo.apply_default_absolute_tolerances = false;
+  }
   for (const auto& kv : o.set) {
     const auto [name, value] = parse_name_value(kv, "--set");
     vo.parameters[name] = value;
@@ -295,7 +299,10 @@ std::function<int()> add_cycle_command(CLI::App& app) {
   c->add_flag("--rigid-wheels", o->rigid_wheels, "rear wheels rolling without slip (default: tyres with longitudinal slip)");
   c->add_option("--set", o->set, "parameter override NAME=VALUE (full name, e.g. vehicle.side_shaft_l.d=5); repeatable");
   c->add_option("--rtol", o->rtol, "solver relative tolerance (default 1e-4; 1e-6 for reference runs)")->check(CLI::PositiveNumber);
-  c->add_option("--atol", o->atol, "solver absolute tolerance per unit of each variable's nominal scale")->check(CLI::PositiveNumber);
+  c->add_option("--atol", o->atol,
+                "solver absolute tolerance per unit of each variable's nominal scale, for every unknown (replaces the "
+                "per-name and per-unit defaults, docs/vehicle.md \"Solver settings\")")
+      ->check(CLI::PositiveNumber);
   c->add_option("--max-order", o->max_order, "highest BDF order of the solver (1..5)")->check(CLI::Range(1, 5));
   c->add_flag("--quiet", o->quiet, "short report");
   return [=]() -> int {

@@ -473,14 +473,16 @@ CycleResult Erad2450Vehicle::simulate() {
   for (const auto& k : names_.e_kinetic) model_.parameters().set(k.meter_parameter, model_.parameters().value(k.body_parameter));
   TransientOptions solver_options = options_.solver;
   const auto& us = model_.unknowns();
-  for (const auto& [name, tol] : VehicleOptions::default_absolute_tolerances())
-    if (!solver_options.absolute_tolerances.count(name) &&
-        std::any_of(us.begin(), us.end(), [&](const auto& u) { return u.name == name; }))
-      solver_options.absolute_tolerances[name] = tol;
-  const auto by_unit = VehicleOptions::default_unit_tolerances();
-  for (const auto& u : us) {
-    const auto it = by_unit.find(u.unit);
-    if (it != by_unit.end() && !solver_options.absolute_tolerances.count(u.name)) solver_options.absolute_tolerances[u.name] = it->second;
+  if (options_.apply_default_absolute_tolerances) {
+    for (const auto& [name, tol] : VehicleOptions::default_absolute_tolerances())
+      if (!solver_options.absolute_tolerances.count(name) &&
+          std::any_of(us.begin(), us.end(), [&](const auto& u) { return u.name == name; }))
+        solver_options.absolute_tolerances[name] = tol;
+    const auto by_unit = VehicleOptions::default_unit_tolerances();
+    for (const auto& u : us) {
+      const auto it = by_unit.find(u.unit);
+      if (it != by_unit.end() && !solver_options.absolute_tolerances.count(u.name)) solver_options.absolute_tolerances[u.name] = it->second;
+    }
   }
   // IDAS must not step over a feature of the trace: at standstill its steps grew to 24 s, and one stepped over a
   // whole 18 s micro-trip (WLTC 512-530 s) that starts and ends at rest, so the car never drove it. The step is

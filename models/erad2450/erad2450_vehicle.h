@@ -62,6 +62,9 @@ struct VehicleOptions {
   std::map<std::string, double> parameters;
   TransientOptions solver = default_solver_options();
   // Absolute tolerances per unknown the cycle runs use unless `solver` sets them (see the .cpp for why).
+  // false: none of them; every unknown then uses solver.atol x nominal (or solver.absolute_tolerances), e.g. for
+  // a tolerance study (`edrive cycle --atol`).
+  bool apply_default_absolute_tolerances = true;
   static std::map<std::string, double> default_absolute_tolerances();
   // Absolute tolerances per unit [in that unit] for the unknowns neither `solver` nor the list above names.
   static std::map<std::string, double> default_unit_tolerances();

@@ -240,17 +240,22 @@ TEST(Erad2450Vehicle, NedcRunsWithThePhysicalGearbox) {
   EXPECT_LT(r.energy.kinetic_integration_error, 1e-3);
 }
 
-TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
-  // 60 s at rest, an 18 s trip 0 -> 20 -> 0 km/h (1 s samples), 52 s at rest. By hand (trapezoids of the
-  // samples): distance 0.5 * 18 s * 20 / 3.6 m/s = 50.0 m. Without the step cap at the trace's 1 s sample
-  // interval IDAS's steps grew to ~24 s at rest and could step over the whole trip (start and end at rest): the
-  // car then never drove it (seen on the WLTC at 512-530 s).
+// 60 s at rest, an 18 s trip 0 -> 20 -> 0 km/h (1 s samples), 52 s at rest: 50.0 m by hand (trapezoids of the
+// samples: 0.5 * 18 s * 20 / 3.6 m/s).
+vehicle::DriveCycle short_trip() {
   vehicle::DriveCycle c;
   c.name = "short trip";
   for (int t = 0; t <= 130; ++t) {
     c.time_s.push_back(t);
     c.speed_kmh.push_back(t <= 60 || t >= 78 ? 0.0 : (t <= 69 ? 20.0 * (t - 60) / 9.0 : 20.0 * (78 - t) / 9.0));
   }
+  return c;
+}
+
+TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
+  // Without the step cap at the trace's 1 s sample interval IDAS's steps grew to ~24 s at rest and could step over
+  // the whole trip (start and end at rest): the car then never drove it (seen on the WLTC at 512-530 s).
+  const vehicle::DriveCycle c = short_trip();
   EXPECT_DOUBLE_EQ(c.min_sample_interval_s(), 1.0);
   EXPECT_NEAR(c.distance_km(), 0.05, 1e-12);
   VehicleOptions o;
@@ -261,6 +266,24 @@ TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
   EXPECT_NEAR(r.distance_km * 1000.0, 50.0, 0.5);
   EXPECT_LT(r.speed_max_error_kmh, 1.0);
   EXPECT_LT(r.energy.relative_error, 1e-4);
+}
+
+TEST(Erad2450Vehicle, OneAbsoluteToleranceForAllReplacesTheDefaults) {
+  // `edrive cycle --atol`: with apply_default_absolute_tolerances = false every unknown uses atol x nominal. At the
+  // default atol 1e-8 that is the tight setting the per-name and per-unit defaults relax (docs/vehicle.md "Solver
+  // settings"), so the same trip takes more steps and drives the same distance.
+  VehicleOptions o;
+  o.gearbox = "map";
+  o.loss_table = loss_table();
+  Erad2450Vehicle relaxed(spec(), short_trip(), o);
+  const CycleResult r0 = relaxed.simulate();
+  o.apply_default_absolute_tolerances = false;
+  Erad2450Vehicle tight(spec(), short_trip(), o);
+  const CycleResult r1 = tight.simulate();
+  std::printf("[ short trip ] steps %ld with the default tolerances, %ld with atol 1e-8 x nominal for all\n", r0.stats.steps,
+              r1.stats.steps);
+  EXPECT_GT(r1.stats.steps, r0.stats.steps * 5 / 4);
+  EXPECT_NEAR(r1.distance_km, r0.distance_km, 0.002 * r0.distance_km);
 }
 
 // --- road load and coast-down --------------------------------------------------------------------------------------
