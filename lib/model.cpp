@@ -510,21 +510,22 @@ void Model::build_flat_layout() {
   flat_local_r_.assign(flat_rows_.size(), 0.0);
 }
 
+void Model::gather(const FlatComponent& e, const double* y, const double* yp, double* ly, double* lyp) const {
+  const int* col = flat_cols_.data() + e.slot_begin;
+  const double* f = flat_factors_.data() + e.slot_begin;
+  for (int s = 0; s < e.num_slots; ++s) {
+    ly[s] = f[s] * y[col[s]];
+    lyp[s] = f[s] * yp[col[s]];
+  }
+}
+
 void Model::residual(double t, const double* y, const double* yp, double* F) const {
   double* buf = scratch_.data();
-  const int* cols = flat_cols_.data();
-  const double* factors = flat_factors_.data();
   double* local_r = flat_local_r_.data();
   for (const FlatComponent& e : flat_) {
-    const int ns = e.num_slots;
     double* ly = buf;
-    double* lyp = buf + ns;
-    const int* col = cols + e.slot_begin;
-    const double* f = factors + e.slot_begin;
-    for (int s = 0; s < ns; ++s) {
-      ly[s] = f[s] * y[col[s]];
-      lyp[s] = f[s] * yp[col[s]];
-    }
+    double* lyp = buf + e.num_slots;
+    gather(e, y, yp, ly, lyp);
     e.component->local_residual(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, local_r + e.row_begin);
   }
   // F_i = sum of its sources in component order (the same sum, in the same order, as adding them one by one).
@@ -546,12 +547,8 @@ void Model::jacobian(double t, const double* y, const double* yp, double cj, dou
     double* ly = buf;
     double* lyp = buf + ns;
     double* lj = buf + 2 * ns;
-    const int* col = flat_cols_.data() + e.slot_begin;
+    gather(e, y, yp, ly, lyp);
     const double* f = flat_factors_.data() + e.slot_begin;
-    for (int s = 0; s < ns; ++s) {
-      ly[s] = f[s] * y[col[s]];
-      lyp[s] = f[s] * yp[col[s]];
-    }
     e.component->local_jacobian(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, 1.0, cj, lj);
     const int* pos = flat_jac_pos_.data() + e.jac_begin;
     for (int i = 0; i < e.num_rows; ++i)

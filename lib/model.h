@@ -126,6 +126,7 @@ class Model : public System {
     const Component* component;
     int slot_begin, num_slots, row_begin, num_rows, jac_begin, param_base, mode_base;
   };
+  void gather(const FlatComponent& e, const double* y, const double* yp, double* ly, double* lyp) const;
   std::vector<FlatComponent> flat_;
   std::vector<int> flat_cols_, flat_rows_, flat_jac_pos_;
   std::vector<double> flat_factors_;

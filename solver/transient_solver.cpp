@@ -344,6 +344,12 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   const auto ids = model_.differential_ids();
   std::copy(ids.begin(), ids.end(), N_VGetArrayPointer(m.id));
   for (int i = 0; i < n; ++i) N_VGetArrayPointer(m.atol)[i] = options_.atol * model_.unknowns()[static_cast<std::size_t>(i)].nominal;
+  for (const auto& [unit, tol] : options_.unit_absolute_tolerances) {
+    if (!(tol > 0.0) || !std::isfinite(tol))
+      throw ModelError(fmt::format("absolute tolerance for unit '{}' must be positive and finite, got {}", unit, tol));
+    for (int i = 0; i < n; ++i)
+      if (model_.unknowns()[static_cast<std::size_t>(i)].unit == unit) N_VGetArrayPointer(m.atol)[i] = tol;
+  }
   for (const auto& [name, tol] : options_.absolute_tolerances) {
     const auto& us = model_.unknowns();
     const auto it = std::find_if(us.begin(), us.end(), [&](const auto& u) { return u.name == name; });
@@ -436,13 +442,14 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   };
   double t_next_out = output_times.empty() ? t0 + 1.0 : output_times.front();
   // `always`: also when compute_initial_conditions is off (a corrector restart needs the consistent values).
-  auto calc_ic = [&](double t_from, double t_to, bool always = false) {
+  // `why`: what the initialisation is for, named in the error (the start, an event, a restart).
+  auto calc_ic = [&](double t_from, double t_to, const char* why, bool always = false) {
     if (!options_.compute_initial_conditions && !always) return;
     const double tout1 = t_to > t_from ? t_to : t_from + 1e-3;
     const int flag = IDACalcIC(m.ida, IDA_YA_YDP_INIT, tout1);
     rethrow_callback_error();
     if (flag < 0) {
-      std::string msg = fmt::format("consistent initialisation (IDACalcIC) failed at t = {} s: {}", t_from, flag_name(flag));
+      std::string msg = fmt::format("consistent initialisation (IDACalcIC, {}) failed at t = {} s: {}", why, t_from, flag_name(flag));
       if (!m.cb.ida_message.empty()) msg += " (" + m.cb.ida_message + ")";
       std::vector<double> F(static_cast<std::size_t>(n));
       model_.residual(t_from, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), F.data());
@@ -456,7 +463,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     if (Ns > 0) check(IDAGetSensConsistentIC(m.ida, m.yS, m.ypS), "IDAGetSensConsistentIC");
   };
 
-  calc_ic(t0, t_next_out);
+  calc_ic(t0, t_next_out, "at the start");
   y0_consistent_.assign(N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.y) + n);
   yp0_consistent_.assign(N_VGetArrayPointer(m.yp), N_VGetArrayPointer(m.yp) + n);
 
@@ -475,6 +482,19 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       if (IDAGetSensNumErrTestFails(m.ida, &v) >= 0) sens_result_.stats.error_test_fails += v;
       if (IDAGetSensNumNonlinSolvIters(m.ida, &v) >= 0) sens_result_.stats.nonlinear_iters += v;
     }
+  };
+  // Restarts IDAS at t_at from m.y, m.yp (and the sensitivities) and makes them consistent: after a mode event and
+  // after a corrector failure.
+  auto reinitialise = [&](double t_at, double t_to, const char* why, bool always_ic) {
+    accumulate_stats();  // IDAReInit resets SUNDIALS' counters
+    check(IDAReInit(m.ida, t_at, m.y, m.yp), "IDAReInit");
+    if (Ns > 0) {
+      // Continuous s through the restart; IDACalcIC makes its algebraic part consistent. At an event the jump of s
+      // from dt_event/dp is not included (see enable_sensitivities()).
+      m.sens.valid = false;  // the Jacobian depends on the modes
+      check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
+    }
+    calc_ic(t_at, t_to, why, always_ic);
   };
   std::deque<double> recent_events;
   double last_restart_t = -INFINITY;
@@ -506,13 +526,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
           if (IDAGetSensDky(m.ida, t_n, 1, m.ypS) < 0)
             for (int j = 0; j < Ns; ++j) N_VConst(0.0, m.ypS[j]);  // a start guess, as above
         }
-        accumulate_stats();  // IDAReInit resets SUNDIALS' counters
-        check(IDAReInit(m.ida, t_n, m.y, m.yp), "IDAReInit");
-        if (Ns > 0) {
-          m.sens.valid = false;
-          check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
-        }
-        calc_ic(t_n, tout, true);
+        reinitialise(t_n, tout, "restart after a corrector failure", true);
         ++result.stats.corrector_restarts;
         EventRecord ev;
         ev.time = t_n;
@@ -546,15 +560,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
                                         "or check the switching condition",
                                         recent_events.size(), options_.chatter_window_s, t, ev.root));
         }
-        accumulate_stats();  // IDAReInit resets SUNDIALS' counters
-        check(IDAReInit(m.ida, t, m.y, m.yp), "IDAReInit");
-        if (Ns > 0) {
-          // Continuous s through the event; IDACalcIC makes the algebraic part consistent with the new modes.
-          // The jump of s from dt_event/dp is not included (see enable_sensitivities()).
-          m.sens.valid = false;  // the Jacobian depends on the modes
-          check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
-        }
-        calc_ic(t, tout);
+        reinitialise(t, tout, "after a mode event", false);
         ++result.stats.reinitialisations;
       }
       result.events.push_back(std::move(ev));

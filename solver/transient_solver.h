@@ -24,6 +24,10 @@ struct TransientOptions {
   // atol * nominal: for states whose small-scale motion does not matter to the results (e.g. the twist of a
   // lightly damped shaft). An unknown name the model does not have is an error.
   std::map<std::string, double> absolute_tolerances;
+  // Absolute tolerances per unit (unit string as the unknowns declare it, e.g. "W" -> tolerance in W) for every
+  // unknown of that unit that absolute_tolerances does not name: a policy for a whole model (e.g. "every power to
+  // 0.1 W"). A unit no unknown has is ignored, so one policy serves variants of a model.
+  std::map<std::string, double> unit_absolute_tolerances;
   double max_step = 0.0;          // 0: no limit
   // Highest BDF order IDAS may use (1..5; IDASetMaxOrd). 0: IDAS's default 5.
   int max_order = 0;

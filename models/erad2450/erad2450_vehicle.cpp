@@ -478,11 +478,7 @@ CycleResult Erad2450Vehicle::simulate() {
       if (!solver_options.absolute_tolerances.count(name) &&
           std::any_of(us.begin(), us.end(), [&](const auto& u) { return u.name == name; }))
         solver_options.absolute_tolerances[name] = tol;
-    const auto by_unit = VehicleOptions::default_unit_tolerances();
-    for (const auto& u : us) {
-      const auto it = by_unit.find(u.unit);
-      if (it != by_unit.end() && !solver_options.absolute_tolerances.count(u.name)) solver_options.absolute_tolerances[u.name] = it->second;
-    }
+    for (const auto& [unit, tol] : VehicleOptions::default_unit_tolerances()) solver_options.unit_absolute_tolerances.emplace(unit, tol);
   }
   // IDAS must not step over a feature of the trace: at standstill its steps grew to 24 s, and one stepped over a
   // whole 18 s micro-trip (WLTC 512-530 s) that starts and ends at rest, so the car never drove it. The step is

@@ -66,7 +66,8 @@ struct VehicleOptions {
   // a tolerance study (`edrive cycle --atol`).
   bool apply_default_absolute_tolerances = true;
   static std::map<std::string, double> default_absolute_tolerances();
-  // Absolute tolerances per unit [in that unit] for the unknowns neither `solver` nor the list above names.
+  // Absolute tolerances per unit [in that unit] for the unknowns neither `solver` nor the list above names
+  // (TransientOptions::unit_absolute_tolerances; a unit `solver` already sets keeps its value).
   static std::map<std::string, double> default_unit_tolerances();
   static TransientOptions default_solver_options();
 };

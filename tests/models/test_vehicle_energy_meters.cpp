@@ -4,6 +4,8 @@
 // and the ProductIntegrator (torque x speed) both integrate it.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "components/rotary/inertia.h"
 #include "components/rotary/speed_sensor.h"
 #include "components/rotary/torque_source.h"
@@ -15,6 +17,15 @@
 
 namespace edrive::vehicle {
 namespace {
+
+// Tight tolerances: the hand values below are checked to 1e-5 J and better.
+Result solve_tightly(Model& m, const std::vector<double>& times) {
+  TransientOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  TransientSolver solver(m, opt);
+  return solver.simulate(0.0, times);
+}
 
 TEST(VehicleEnergyMeters, KineticWorkOfASpunUpFlywheelByHand) {
   Model m("fw");
@@ -31,11 +42,7 @@ TEST(VehicleEnergyMeters, KineticWorkOfASpunUpFlywheelByHand) {
   m.connect(tau.y, work.u1);
   m.connect(speed.w, work.u2);
   m.assemble();
-  TransientOptions opt;
-  opt.rtol = 1e-8;
-  opt.atol = 1e-10;
-  TransientSolver solver(m, opt);
-  const Result r = solver.simulate(0.0, {1.0, 3.0});
+  const Result r = solve_tightly(m, {1.0, 3.0});
   EXPECT_NEAR(r.final_value("fw.J.flange_a.w"), 15.0, 1e-6);
   EXPECT_NEAR(r.final_value("fw.kinetic.E"), 225.0, 1e-5);
   EXPECT_NEAR(r.final_value("fw.work.y"), 225.0, 1e-5);
@@ -44,8 +51,7 @@ TEST(VehicleEnergyMeters, KineticWorkOfASpunUpFlywheelByHand) {
   // The meter takes no torque: the flywheel's speed is that of the torque alone (checked above) and the meter's
   // inertia is only its copy: doubling it doubles the metered work, not the speed.
   m.parameters().set("fw.kinetic.J", 4.0);
-  TransientSolver again(m, opt);
-  const Result r2 = again.simulate(0.0, {3.0});
+  const Result r2 = solve_tightly(m, {3.0});
   EXPECT_NEAR(r2.final_value("fw.J.flange_a.w"), 15.0, 1e-6);
   EXPECT_NEAR(r2.final_value("fw.kinetic.E"), 450.0, 1e-5);
 }
@@ -75,11 +81,7 @@ TEST(VehicleEnergyMeters, KineticWorkOfAPushedMassByHand) {
   m.connect(body.road, body_meter.road);
   m.connect(wheel.hub, wheel_meter.flange);
   m.assemble();
-  TransientOptions opt;
-  opt.rtol = 1e-8;
-  opt.atol = 1e-10;
-  TransientSolver solver(m, opt);
-  const Result r = solver.simulate(0.0, {3.0});
+  const Result r = solve_tightly(m, {3.0});
   EXPECT_NEAR(r.final_value("car.body.v"), 2.9761905, 1e-6);
   EXPECT_NEAR(r.final_value("car.e_body.E"), 4428.8549, 1e-3);
   EXPECT_NEAR(r.final_value("car.e_wheel.E"), 35.430839, 1e-5);

@@ -86,5 +86,43 @@ TEST(DampedOscillator, PerUnknownAbsoluteToleranceAndOrderCap) {
   test::expect_error<ModelError>([&] { run(bad, &n_loose); }, {"osc.spring.no_such", "no such unknown"});
 }
 
+TEST(DampedOscillator, AbsoluteTolerancesByUnit) {
+  // The oscillator's only unknowns in rad and rad/s are the twist osc.spring.phi_rel and the speed
+  // osc.J.flange_a.w (the others are the mount's torque and the spring's implicit heat sink, in N.m, K and W).
+  // Tolerances by unit that give those two the values named in PerUnknownAbsoluteToleranceAndOrderCap give the
+  // same tolerance vector, so the same steps and the same result.
+  auto run = [](const TransientOptions& opt, long* steps) {
+    const Result r = run_oscillator(opt, {10.0});
+    *steps = r.stats.steps;
+    return r.final_value("osc.spring.phi_rel");
+  };
+  TransientOptions tight;
+  tight.rtol = 1e-6;
+  tight.atol = 1e-10;
+  TransientOptions named = tight;
+  named.absolute_tolerances["osc.spring.phi_rel"] = 1e-4;
+  named.absolute_tolerances["osc.J.flange_a.w"] = 1e-3;
+  TransientOptions by_unit = tight;
+  by_unit.unit_absolute_tolerances["rad"] = 1e-4;
+  by_unit.unit_absolute_tolerances["rad/s"] = 1e-3;
+  by_unit.unit_absolute_tolerances["kg"] = 1.0;  // no unknown has this unit: ignored
+  long n_named = 0, n_unit = 0, n_tight = 0, n_override = 0;
+  const double phi_named = run(named, &n_named);
+  const double phi_unit = run(by_unit, &n_unit);
+  run(tight, &n_tight);
+  EXPECT_EQ(n_unit, n_named);
+  EXPECT_EQ(phi_unit, phi_named);
+  EXPECT_LT(n_unit, n_tight);
+  // A name wins over its unit: rad at 1 rad, but the twist named at 1e-4 rad, is again the named setting.
+  TransientOptions override_unit = by_unit;
+  override_unit.unit_absolute_tolerances["rad"] = 1.0;
+  override_unit.absolute_tolerances["osc.spring.phi_rel"] = 1e-4;
+  EXPECT_EQ(run(override_unit, &n_override), phi_named);
+  EXPECT_EQ(n_override, n_named);
+  TransientOptions bad = tight;
+  bad.unit_absolute_tolerances["rad"] = -1.0;
+  test::expect_error<ModelError>([&] { run(bad, &n_unit); }, {"unit 'rad'", "positive and finite"});
+}
+
 }  // namespace
 }  // namespace edrive
