@@ -283,6 +283,7 @@ TEST(Erad2450Vehicle, OneAbsoluteToleranceForAllReplacesTheDefaults) {
   std::printf("[ short trip ] steps %ld with the default tolerances, %ld with atol 1e-8 x nominal for all\n", r0.stats.steps,
               r1.stats.steps);
   EXPECT_GT(r1.stats.steps, r0.stats.steps * 5 / 4);
+  EXPECT_NEAR(r1.distance_km * 1000.0, 50.0, 0.5);  // the hand value of short_trip()
   EXPECT_NEAR(r1.distance_km, r0.distance_km, 0.002 * r0.distance_km);
 }
 
