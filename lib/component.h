@@ -127,6 +127,16 @@ class Component {
   virtual bool update_modes(const LocalView<double>& /*v*/, const int* /*direction*/, int* /*modes*/) const {
     return false;
   }
+  // Event iteration (Modelica's semantics): after an event has re-initialised the state, the solver asks every
+  // component with modes whether its switching conditions still hold, without root information, and
+  // re-initialises again until no mode changes. A component whose conditions can become true by a jump at
+  // another component's event (a stuck clutch whose holding torque jumps above break-away) switches here.
+  // `direction`: this component's roots located at this instant (+1/-1, 0 if not; all 0 when the pass has no
+  // root, e.g. at the start): a condition whose crossing was located keeps the value the crossing gave it.
+  // Returns true if a mode changed. The default keeps the modes (switches decided by their own roots only).
+  virtual bool recheck_modes(const LocalView<double>& /*v*/, const int* /*direction*/, int* /*modes*/) const {
+    return false;
+  }
 
   // Declares a parameter in the model-level vector (checked against its range). Call it only from the
   // constructor of the component (or from property helpers such as declare_lubricant() it calls there).

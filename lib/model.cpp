@@ -620,6 +620,36 @@ std::vector<const Component*> Model::update_modes(double t, const double* y, con
   return changed;
 }
 
+std::vector<const Component*> Model::recheck_modes(double t, const double* y, const double* yp, const int* direction) {
+  std::vector<const Component*> changed;
+  double* buf = scratch_.data();
+  const std::vector<int> none(static_cast<std::size_t>(std::max(num_roots_, 1)), 0);
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = *components_[k];
+    if (c.modes().empty()) continue;
+    const int* dir = (direction != nullptr ? direction : none.data()) + root_base_[k];
+    const ComponentLayout& L = c.layout();
+    const std::size_t ns = L.col_of_slot.size();
+    gather(c, y, yp, buf, buf + ns);
+    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base};
+    if (c.recheck_modes(v, dir, modes_.data() + L.mode_base)) changed.push_back(&c);
+  }
+  return changed;
+}
+
+std::vector<ModeChange> Model::mode_changes_since(const std::vector<int>& before) const {
+  std::vector<ModeChange> out;
+  for (const auto& cp : components_) {
+    const auto& declared = cp->modes();
+    const int base = cp->layout().mode_base;
+    for (std::size_t k = 0; k < declared.size(); ++k) {
+      const auto i = static_cast<std::size_t>(base) + k;
+      if (i < before.size() && before[i] != modes_[i]) out.push_back({cp->name(), declared[k].name, before[i], modes_[i]});
+    }
+  }
+  return out;
+}
+
 std::string Model::zero_crossing_name(int k) const {
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const int base = root_base_[i];

@@ -10,6 +10,7 @@
 
 #include "lib/component.h"
 #include "lib/parameter_set.h"
+#include "lib/result.h"
 #include "lib/sparse_pattern.h"
 #include "lib/system.h"
 
@@ -83,6 +84,12 @@ class Model : public System {
   void zero_crossings(double t, const double* y, const double* yp, double* g) const;
   // Updates modes after located crossings (direction per root: +1, -1, 0). Returns the components whose mode changed.
   std::vector<const Component*> update_modes(double t, const double* y, const double* yp, const int* direction);
+  // Event iteration: Component::recheck_modes of every component with modes at a (re-initialised) state.
+  // `direction`: the roots located at this instant (as for update_modes), or nullptr for none.
+  // Returns the components whose mode changed.
+  std::vector<const Component*> recheck_modes(double t, const double* y, const double* yp, const int* direction);
+  // The modes that differ from `before` (a copy of modes() taken earlier), with their component and name.
+  std::vector<ModeChange> mode_changes_since(const std::vector<int>& before) const;
   // Name of root function k: "<component> zero crossing i".
   std::string zero_crossing_name(int k) const;
 

@@ -18,12 +18,23 @@ struct SolverStats {
   int reinitialisations = 0;
   // Corrector failures recovered by a restart from the last accepted step (TransientOptions::max_corrector_restarts).
   int corrector_restarts = 0;
+  // First steps after a (re)start taken with the algebraic unknowns out of IDAS's error test, because the test
+  // failed there down to the minimum step (their start derivatives are unknown; TransientSolver::simulate).
+  int algebraic_test_relaxations = 0;
+};
+
+// One mode switch at an event: "clutch1.mode" from -1 to 0.
+struct ModeChange {
+  std::string component;  // full name
+  std::string mode;       // the mode's local name
+  int from = 0, to = 0;
 };
 
 struct EventRecord {
   double time = 0.0;
   std::string root;                     // which zero crossing
-  std::vector<std::string> components;  // components whose mode changed
+  std::vector<std::string> components;  // components whose mode changed, once per switch
+  std::vector<ModeChange> changes;      // every switch in order, including those of the event iteration
 };
 
 class Result {

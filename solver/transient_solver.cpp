@@ -6,6 +6,7 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <limits>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -440,6 +441,19 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       std::rethrow_exception(e);
     }
   };
+  // IDAReInit resets SUNDIALS' counters: they are added to the result before every restart and at the end.
+  auto accumulate_stats_into = [&](Result& r) {
+    long v = 0;
+    IDAGetNumSteps(m.ida, &v); r.stats.steps += v;
+    IDAGetNumResEvals(m.ida, &v); r.stats.residual_evals += v;
+    IDAGetNumJacEvals(m.ida, &v); r.stats.jacobian_evals += v;
+    IDAGetNumNonlinSolvIters(m.ida, &v); r.stats.nonlinear_iters += v;
+    IDAGetNumErrTestFails(m.ida, &v); r.stats.error_test_fails += v;
+    if (Ns > 0) {  // IDASensReInit resets these
+      if (IDAGetSensNumErrTestFails(m.ida, &v) >= 0) sens_result_.stats.error_test_fails += v;
+      if (IDAGetSensNumNonlinSolvIters(m.ida, &v) >= 0) sens_result_.stats.nonlinear_iters += v;
+    }
+  };
   double t_next_out = output_times.empty() ? t0 + 1.0 : output_times.front();
   // `always`: also when compute_initial_conditions is off (a corrector restart needs the consistent values).
   // `why`: what the initialisation is for, named in the error (the start, an event, a restart).
@@ -464,44 +478,71 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
   };
 
   calc_ic(t0, t_next_out, "at the start");
-  y0_consistent_.assign(N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.y) + n);
-  yp0_consistent_.assign(N_VGetArrayPointer(m.yp), N_VGetArrayPointer(m.yp) + n);
-
   Result result(model_);
-  result.reserve(output_times.size() + 1);
-  result.append(t0, N_VGetArrayPointer(m.y));
-  if (Ns > 0) record_sens(t0);
-  auto accumulate_stats = [&]() {
-    long v = 0;
-    IDAGetNumSteps(m.ida, &v); result.stats.steps += v;
-    IDAGetNumResEvals(m.ida, &v); result.stats.residual_evals += v;
-    IDAGetNumJacEvals(m.ida, &v); result.stats.jacobian_evals += v;
-    IDAGetNumNonlinSolvIters(m.ida, &v); result.stats.nonlinear_iters += v;
-    IDAGetNumErrTestFails(m.ida, &v); result.stats.error_test_fails += v;
-    if (Ns > 0) {  // IDASensReInit resets these
-      if (IDAGetSensNumErrTestFails(m.ida, &v) >= 0) sens_result_.stats.error_test_fails += v;
-      if (IDAGetSensNumNonlinSolvIters(m.ida, &v) >= 0) sens_result_.stats.nonlinear_iters += v;
-    }
-  };
-  // Restarts IDAS at t_at from m.y, m.yp (and the sensitivities) and makes them consistent: after a mode event and
-  // after a corrector failure.
-  auto reinitialise = [&](double t_at, double t_to, const char* why, bool always_ic) {
-    accumulate_stats();  // IDAReInit resets SUNDIALS' counters
+  double last_start_t = t0;              // time of the last (re)start of IDAS
+  bool algebraic_test_relaxed = false;   // see the IDA_ERR_FAIL recovery below
+  auto reinit_ida = [&](double t_at) {
+    accumulate_stats_into(result);
     check(IDAReInit(m.ida, t_at, m.y, m.yp), "IDAReInit");
+    last_start_t = t_at;
     if (Ns > 0) {
       // Continuous s through the restart; IDACalcIC makes its algebraic part consistent. At an event the jump of s
       // from dt_event/dp is not included (see enable_sensitivities()).
       m.sens.valid = false;  // the Jacobian depends on the modes
       check(IDASensReInit(m.ida, ism, m.yS, m.ypS), "IDASensReInit");
     }
-    calc_ic(t_at, t_to, why, always_ic);
   };
+  // Event iteration (Modelica's semantics): re-check every component's modes at the re-initialised state and
+  // re-initialise again until none changes. `changed` holds the switches already made (by the located roots).
+  // `before`: the modes before those switches.
+  // `direction`: the roots located at this instant (nullptr: none).
+  auto iterate_modes = [&](double t_at, double t_to, std::vector<int> before, std::vector<const Component*> changed,
+                           const int* direction, EventRecord& ev, const char* why, bool always_ic) {
+    for (int pass = 0; !changed.empty(); ++pass) {
+      if (pass >= options_.max_event_iterations) {
+        std::vector<std::string> names;
+        for (const Component* c : changed) names.push_back(c->name());
+        throw SolverError(fmt::format("event iteration at t = {:.9g} s did not settle after {} re-initialisations: {} "
+                                      "still switch ({}); check the switching conditions",
+                                      t_at, options_.max_event_iterations, fmt::join(names, ", "), why));
+      }
+      for (const Component* c : changed) ev.components.push_back(c->name());
+      for (auto& mc : model_.mode_changes_since(before)) ev.changes.push_back(std::move(mc));
+      reinit_ida(t_at);
+      calc_ic(t_at, t_to, why, always_ic);
+      ++result.stats.reinitialisations;
+      before = model_.modes();
+      changed = model_.recheck_modes(t_at, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), direction);
+    }
+  };
+  {
+    // Modes consistent with the initial state (Modelica's initial event iteration).
+    EventRecord ev;
+    ev.time = t0;
+    ev.root = "initial event iteration";
+    std::vector<int> before = model_.modes();
+    auto changed = model_.recheck_modes(t0, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), nullptr);
+    iterate_modes(t0, t_next_out, std::move(before), std::move(changed), nullptr, ev, "initial event iteration", false);
+    if (!ev.components.empty()) result.events.push_back(std::move(ev));
+  }
+  y0_consistent_.assign(N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.y) + n);
+  yp0_consistent_.assign(N_VGetArrayPointer(m.yp), N_VGetArrayPointer(m.yp) + n);
+
+  result.reserve(output_times.size() + 1);
+  result.append(t0, N_VGetArrayPointer(m.y));
+  if (Ns > 0) record_sens(t0);
   std::deque<double> recent_events;
   double last_restart_t = -INFINITY;
   std::vector<int> roots(static_cast<std::size_t>(std::max(nroots, 1)));
   double t = t0;
   for (double tout : output_times) {
     while (t < tout) {
+      if (tout - t <= 16.0 * std::numeric_limits<double>::epsilon() * (std::abs(t) + std::abs(tout))) {
+        // An event or restart sits on the output time to within rounding: IDAS cannot start a step that short
+        // ("tout too close to t0"); the state at tout is the re-initialised state.
+        t = tout;
+        break;
+      }
       const int flag = IDASolve(m.ida, tout, &t, m.y, m.yp, IDA_NORMAL);
       rethrow_callback_error();
       if (flag == IDA_CONV_FAIL && result.stats.corrector_restarts < options_.max_corrector_restarts) {
@@ -526,16 +567,37 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
           if (IDAGetSensDky(m.ida, t_n, 1, m.ypS) < 0)
             for (int j = 0; j < Ns; ++j) N_VConst(0.0, m.ypS[j]);  // a start guess, as above
         }
-        reinitialise(t_n, tout, "restart after a corrector failure", true);
         ++result.stats.corrector_restarts;
         EventRecord ev;
         ev.time = t_n;
         ev.root = "corrector failure: restarted with consistent algebraic unknowns";
+        reinit_ida(t_n);
+        calc_ic(t_n, tout, "restart after a corrector failure", true);
+        // The consistent algebraic part may put a switching condition across its threshold.
+        std::vector<int> before = model_.modes();
+        auto changed = model_.recheck_modes(t_n, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), nullptr);
+        iterate_modes(t_n, tout, std::move(before), std::move(changed), nullptr, ev, "event iteration after a corrector restart", true);
         result.events.push_back(std::move(ev));
         t = t_n;
         continue;
       }
+      if (flag == IDA_ERR_FAIL && t == last_start_t && !options_.suppress_algebraic_error_test && !algebraic_test_relaxed) {
+        // The error test failed on the first step of a (re)start, down to IDAS's minimum step. IDACalcIC leaves the
+        // derivatives of algebraic unknowns at their guesses (0), so an algebraic unknown that moves from the start
+        // (a sine output) fails the test at every step size. Restart with the algebraic unknowns out of the error
+        // test (sound for index-1 DAEs: they follow the differential ones) until this output time; once IDAS has a
+        // history the test includes them again.
+        reinit_ida(t);
+        check(IDASetSuppressAlg(m.ida, SUNTRUE), "IDASetSuppressAlg");
+        algebraic_test_relaxed = true;
+        ++result.stats.algebraic_test_relaxations;
+        continue;
+      }
       if (flag < 0) throw SolverError(describe_failure(model_, m.ida, m.cb, flag, tout));
+      if (algebraic_test_relaxed && t > last_start_t) {
+        check(IDASetSuppressAlg(m.ida, SUNFALSE), "IDASetSuppressAlg");
+        algebraic_test_relaxed = false;
+      }
       if (flag != IDA_ROOT_RETURN) break;
       check(IDAGetRootInfo(m.ida, roots.data()), "IDAGetRootInfo");
       if (Ns > 0) {
@@ -544,13 +606,13 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
         check(IDAGetSens(m.ida, &t_s, m.yS), "IDAGetSens");
         check(IDAGetSensDky(m.ida, t, 1, m.ypS), "IDAGetSensDky");
       }
-      const auto changed = model_.update_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), roots.data());
+      std::vector<int> before = model_.modes();
+      auto changed = model_.update_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), roots.data());
       ++result.stats.events;
       EventRecord ev;
       ev.time = t;
       for (int k = 0; k < nroots; ++k)
         if (roots[static_cast<std::size_t>(k)] != 0) ev.root += (ev.root.empty() ? "" : ", ") + model_.zero_crossing_name(k);
-      for (const Component* c : changed) ev.components.push_back(c->name());
       if (!changed.empty()) {
         // Chattering guard: too many mode changes in a tiny window means the model switches without progress.
         recent_events.push_back(t);
@@ -560,8 +622,12 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
                                         "or check the switching condition",
                                         recent_events.size(), options_.chatter_window_s, t, ev.root));
         }
-        reinitialise(t, tout, "after a mode event", false);
-        ++result.stats.reinitialisations;
+        iterate_modes(t, tout, std::move(before), std::move(changed), roots.data(), ev, "after a mode event", false);
+      } else {
+        // No mode changed: restart IDAS anyway, so its root search begins afresh from this point. A root function
+        // that stays exactly zero (a normal force held at zero) or a second root within the same step would
+        // otherwise make IDAS's continuation check fail ("root found at and very near t").
+        reinit_ida(t);
       }
       result.events.push_back(std::move(ev));
       if (result.stats.events > options_.max_events)
@@ -574,7 +640,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       record_sens(tout);
     }
   }
-  accumulate_stats();
+  accumulate_stats_into(result);
   if (Ns > 0) {
     sens_result_.stats.residual_calls = m.sens.calls;
     sens_result_.stats.jacobian_evaluations = m.sens.evaluations;

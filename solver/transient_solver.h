@@ -42,6 +42,9 @@ struct TransientOptions {
   int chatter_max_events = 50;
   double chatter_window_s = 1e-6;
   int max_events = 100000;
+  // Event iteration: at most this many re-initialisations at one instant while modes keep changing (Modelica's
+  // event iteration: after every event the solver re-checks every component's modes until none changes).
+  int max_event_iterations = 20;
   // Recovery from a corrector failure (IDA_CONV_FAIL: Newton's iteration fails at every step size down to
   // IDAS's minimum): restart from the last accepted step with the algebraic unknowns and all derivatives made
   // consistent again (IDAReInit + IDACalcIC, as after an event), at most this many times per run; each restart

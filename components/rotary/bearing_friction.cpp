@@ -42,11 +42,15 @@ FrictionState BearingFriction::state(const LocalView<double>& v) const {
 }
 
 void BearingFriction::zero_crossings(const LocalView<double>& v, double* g) const {
-  machine_.roots(v.t, v.mode(mode_), state(v), g);
+  FrictionModeMachine::roots(v.mode(mode_), state(v), g);
 }
 
 bool BearingFriction::update_modes(const LocalView<double>& v, const int* direction, int* modes) const {
-  return machine_.update(modes[mode_.local], state(v), direction);
+  return FrictionModeMachine::update(modes[mode_.local], state(v), direction);
+}
+
+bool BearingFriction::recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const {
+  return FrictionModeMachine::recheck(modes[mode_.local], state(v), direction);
 }
 
 }  // namespace edrive

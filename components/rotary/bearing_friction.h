@@ -63,6 +63,7 @@ class BearingFriction final : public Element<BearingFriction> {
 
   void zero_crossings(const LocalView<double>& v, double* g) const override;
   bool update_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
+  bool recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
   double tau0() const { return tau0_; }
 
  private:
@@ -74,7 +75,6 @@ class BearingFriction final : public Element<BearingFriction> {
   ModeRef mode_;
   Table1D tau_pos_;
   double tau0_ = 0.0;
-  FrictionModeMachine machine_;
 };
 
 }  // namespace edrive

@@ -70,6 +70,7 @@ class Brake final : public Element<Brake> {
 
   void zero_crossings(const LocalView<double>& v, double* g) const override;
   bool update_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
+  bool recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
   double mu0() const { return mu0_; }
 
  private:
@@ -81,7 +82,6 @@ class Brake final : public Element<Brake> {
   ModeRef mode_;
   Table1D mu_;
   double mu0_ = 0.0;
-  FrictionModeMachine machine_;
 };
 
 }  // namespace edrive

@@ -38,10 +38,14 @@ FrictionState Clutch::state(const LocalView<double>& v) const {
   return s;
 }
 
-void Clutch::zero_crossings(const LocalView<double>& v, double* g) const { machine_.roots(v.t, v.mode(mode_), state(v), g); }
+void Clutch::zero_crossings(const LocalView<double>& v, double* g) const { FrictionModeMachine::roots(v.mode(mode_), state(v), g); }
 
 bool Clutch::update_modes(const LocalView<double>& v, const int* direction, int* modes) const {
-  return machine_.update(modes[mode_.local], state(v), direction);
+  return FrictionModeMachine::update(modes[mode_.local], state(v), direction);
+}
+
+bool Clutch::recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const {
+  return FrictionModeMachine::recheck(modes[mode_.local], state(v), direction);
 }
 
 }  // namespace edrive

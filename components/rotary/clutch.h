@@ -72,6 +72,7 @@ class Clutch final : public Element<Clutch> {
 
   void zero_crossings(const LocalView<double>& v, double* g) const override;
   bool update_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
+  bool recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
 
   // Friction coefficient at w_rel = 0 (mu_pos interpolated at 0).
   double mu0() const { return mu0_; }
@@ -84,7 +85,6 @@ class Clutch final : public Element<Clutch> {
   ModeRef mode_;
   Table1D mu_;
   double mu0_ = 0.0;
-  FrictionModeMachine machine_;
 };
 
 }  // namespace edrive

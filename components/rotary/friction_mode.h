@@ -22,28 +22,19 @@
 // so the two differ only during that phase (~1e-10 s in the MSL reference results). At a located crossing of
 // the stuck root the state may sit exactly on the threshold (|tau| = tau0_max to the last bit, where
 // Modelica's strict sa > tau0_max would keep it stuck): there the machine breaks away on equality.
-// A lock that cannot hold (|holding torque| > tau0_max right after the lock) slides through:
-// Forward -> Stuck -> Backward with a stuck phase of event_iteration_delay().
+// A lock that cannot hold (|holding torque| > tau0_max right after the lock) slides through at the same
+// instant: Forward -> Stuck -> Backward (event iteration, below).
 //
 // Root functions (one set per component, depending on the mode so that the threshold just crossed is never
 // the one watched next, and none sits at zero after its own switch):
 //   g0  Forward/Backward: w_rel;  Stuck: tau0_max - |tau|;  Free: 1 (nothing to watch)
 //   g1  the normal force fn (falls to zero: Free; rises from zero: engage)
-//   g2  consistency ("event iteration"), see below.
 //
-// Event iteration. Modelica re-evaluates every switching condition after an event until no mode changes.
-// The transient solver (solver/transient_solver.cpp) calls update_modes() only for components whose own
-// root fired, and a condition that became true by a jump at another component's event (a step of the
-// normal force, the holding torque of a stuck clutch when its neighbour locks) shows no sign change, so
-// IDAS would never report it. g2 closes this gap: while the component's mode is consistent with its state,
-// g2 = 1; the first time a root evaluation finds it inconsistent (at t_e, the re-initialised state after
-// the other event), g2 becomes (t_e + delay) - t, a root IDAS locates at t_e + delay, where update_modes()
-// switches the mode. The delay (event_iteration_delay(): 1e-9 s, or 1e-9 of the simulated time if larger)
-// is far below any time scale of the models and far above IDAS's root tolerance (~100 * eps * t).
-// g2 keeps the time of the first inconsistent evaluation in a mutable member: it is a numerical device
-// of the event loop, not model state. It is cleared on every consistent evaluation and on every
-// update_modes(). Proposed replacement: an event-iteration pass in TransientSolver (after IDACalcIC at an
-// event, call every component's update_modes with a "re-check" flag until no mode changes); then g2 goes.
+// Event iteration (Modelica's semantics). A condition can become true by a jump at another component's event
+// (a step of the normal force, the holding torque of a stuck clutch when its neighbour locks); no root
+// function shows a sign change for it. After every event and re-initialisation the transient solver calls
+// recheck() on every component with modes (Component::recheck_modes) and re-initialises again until no mode
+// changes, so such a switch happens at the same instant, as in Modelica's event iteration.
 #pragma once
 
 #include <algorithm>
@@ -86,20 +77,22 @@ inline Table1D friction_table(const std::string& name, const std::vector<std::pa
 
 class FrictionModeMachine {
  public:
-  static constexpr int kRoots = 3;
-
-  // Delay of the consistency root after the inconsistent evaluation [s] (see above).
-  static double event_iteration_delay(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
+  static constexpr int kRoots = 2;
 
   static bool is_free(const FrictionState& s) { return !(s.fn > 0.0); }
 
   // The mode the machine moves to from `mode` in state s. w_rel_direction: +1 / -1 if the w_rel root (g0 in
   // a sliding mode) was found rising / falling, 0 otherwise; stuck_root_crossed: g0 of the stuck mode (the
-  // holding torque reaching the break-away torque) was found.
-  static int next(int mode, const FrictionState& s, int w_rel_direction, bool stuck_root_crossed = false) {
+  // holding torque reaching the break-away torque) was found; fn_direction: +1 / -1 if the normal-force root
+  // g1 was found rising / falling at this instant. A located crossing decides its condition (Modelica: the
+  // relation that fired takes its new value at the event), whatever the sign of fn in the last bits there:
+  // the state at the returned root time can sit on either side of zero to within rounding.
+  static int next(int mode, const FrictionState& s, int w_rel_direction, bool stuck_root_crossed = false,
+                  int fn_direction = 0) {
     constexpr int kB = static_cast<int>(FrictionMode::Backward), kS = static_cast<int>(FrictionMode::Stuck),
                   kF = static_cast<int>(FrictionMode::Forward), kFree = static_cast<int>(FrictionMode::Free);
-    if (is_free(s)) return kFree;
+    const bool free = fn_direction < 0 || (fn_direction == 0 && is_free(s));
+    if (free) return kFree;
     switch (mode) {
       case kF:
         return w_rel_direction < 0 ? kS : kF;
@@ -116,7 +109,7 @@ class FrictionModeMachine {
     }
   }
 
-  void roots(double t, int mode, const FrictionState& s, double* g) const {
+  static void roots(int mode, const FrictionState& s, double* g) {
     switch (static_cast<FrictionMode>(mode)) {
       case FrictionMode::Forward:
       case FrictionMode::Backward:
@@ -130,29 +123,28 @@ class FrictionModeMachine {
         break;
     }
     g[1] = s.fn;
-    if (next(mode, s, 0) == mode) {
-      pending_ = kNone;
-      g[2] = 1.0;
-    } else {
-      pending_ = std::min(pending_, t + event_iteration_delay(t));
-      g[2] = pending_ - t;
-    }
   }
 
   // Mode update at located roots (direction per root of this component). Returns true if the mode changed.
-  bool update(int& mode, const FrictionState& s, const int* direction) const {
-    pending_ = kNone;
+  static bool update(int& mode, const FrictionState& s, const int* direction) {
     const bool sliding = mode == static_cast<int>(FrictionMode::Forward) || mode == static_cast<int>(FrictionMode::Backward);
     const bool stuck = mode == static_cast<int>(FrictionMode::Stuck);
-    const int next_mode = next(mode, s, sliding ? direction[0] : 0, stuck && direction[0] != 0);
+    const int next_mode = next(mode, s, sliding ? direction[0] : 0, stuck && direction[0] != 0, direction[1]);
     if (next_mode == mode) return false;
     mode = next_mode;
     return true;
   }
 
- private:
-  static constexpr double kNone = std::numeric_limits<double>::infinity();
-  mutable double pending_ = kNone;
+  // Event iteration: the mode consistent with the re-initialised state s (a lock that cannot hold breaks away,
+  // a normal force that jumped to zero or back frees or engages). `direction`: this component's roots located
+  // at this instant (zeros if none); a normal-force crossing among them keeps deciding free/engaged. Returns
+  // true if the mode changed.
+  static bool recheck(int& mode, const FrictionState& s, const int* direction) {
+    const int next_mode = next(mode, s, 0, false, direction[1]);
+    if (next_mode == mode) return false;
+    mode = next_mode;
+    return true;
+  }
 };
 
 }  // namespace edrive

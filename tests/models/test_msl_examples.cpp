@@ -29,17 +29,12 @@
 #include <vector>
 
 #include "models/examples/example_catalog.h"
+#include "tests/models/msl_reference_events.h"
 
 namespace edrive::models {
 namespace {
 
 constexpr double kGrid = 0.0005;  // the reference output grid [s]
-
-struct RefEvent {
-  double t;               // reference event time (the event row where the mode column changes) [s]
-  std::string component;  // "clutch1"
-  int from, to;
-};
 
 struct KnownExceedance {
   std::string column;
@@ -120,8 +115,9 @@ std::vector<Transition> our_transitions(const ExampleTable& ours, const std::str
   return out;
 }
 
-// Mode changes of `component` in the event log, merging those closer than 1e-6 s (the event-iteration step
-// of friction_mode.h is 1e-9 s): one per reference transition, so no short phase hides between grid points.
+// Mode changes of `component` in the event log, merging those at one instant (a lock that slides through at
+// once, by event iteration) and closer than 1e-6 s: one per reference transition, so no short phase hides
+// between grid points.
 int our_mode_change_count(const ExampleTable& ours, const std::string& component) {
   int count = 0;
   double last = -1.0;
@@ -333,17 +329,7 @@ const Reference& coupled_clutches_reference() {
           {1.48, 7.42156201666802, 3.18624650973891, -3.36367648349114, -0.723038908841226, -1.39667286826109, 6.18960174661061e-16, -1.53672566460157, 7.97357895275156e-12, 2, 0, 0},
           {1.5, 7.48609218389668, 3.24703456524066, -3.37894249870185, -0.783826964342972, -1.39667286826109, 6.18960174661061e-16, -1.53672566460141, 7.97357895275156e-12, 2, 0, 0},
       },
-      {
-          {0.4, "clutch2", 2, -1},                 // step1: normal force on, w_rel < 0
-          {0.709621463832881, "clutch2", -1, 0},   // lock
-          {0.79165828432025, "clutch1", -1, 0},    // lock
-          {0.831108506270335, "clutch1", 0, -1},   // break-away (startBackward from 0.831108506137654)
-          {0.9, "clutch3", 2, -1},                 // step2
-          {0.906849137544382, "clutch1", -1, 0},   // lock
-          {1.00029586011387, "clutch1", 0, -1},    // break-away (startBackward from 1.00029585989464)
-          {1.14396963043371, "clutch3", -1, 0},    // lock
-          {1.25, "clutch1", -1, 2},                // sin2 = cos(2 pi 0.2 t) falls through zero: free
-      },
+      coupled_clutches_events(),
       {}};
   return ref;
 }
@@ -420,15 +406,7 @@ const Reference& friction_reference() {
           {2.97, -47.21062201743, 9.81624026177462e-15, 101.510306987485, 1.30981099986911, 0.250677559279824, -1.30981099986915, 0, 0},
           {3, -47.21062201743, 9.81624026177462e-15, 101.564999390897, 2.28989099827674, 0.195985155867467, -2.28989099827678, 0, 0},
       },
-      {
-          {0.0067797089998355, "clutch", -1, 0},   // lock
-          {0.0593400563591425, "clutch", 0, -1},   // break-away (startBackward from 0.0593397659130555)
-          {0.109289495221945, "clutch", -1, 0},    // lock
-          {0.5, "brake", 2, 1},                    // step: brake pressed, inertia1 turning forward
-          {0.534248645374903, "clutch", 0, -1},    // break-away (startBackward from 0.534248571614604)
-          {0.640613805353086, "brake", 1, 0},      // brake holds inertia1
-          {1.66363978372582, "clutch", -1, 0},     // lock: everything at rest but the spring oscillation
-      },
+      friction_events(),
       {
           // Speeds of ~100 rad/s: the reference's integration error (Dymola, tolerance 1e-6) is ~1.3e-4 rad/s
           // in inertia3.w from the first phases on (MslFriction.FirstSlidingPhaseMatchesTheAnalyticSolution
