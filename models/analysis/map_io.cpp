@@ -143,7 +143,8 @@ std::map<std::string, double> read_factors(const std::string& path) {
   const json::Node root(doc, path, "");
   const json::Node f = root.child("factors");
   std::map<std::string, double> out;
-  for (auto it = f.raw().begin(); it != f.raw().end(); ++it) out[it.key()] = f.number(it.key(), 0.0, 100.0);
+  for (const auto& cls : f.keys()) out[cls] = f.number(cls, 0.0, 100.0);
+  root.check_known_keys();
   return out;
 }
 

@@ -77,10 +77,7 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
   g.description = root.string_or("description", "");
 
   const json::Node lubs = root.child("lubricants");
-  for (auto it = lubs.raw().begin(); it != lubs.raw().end(); ++it) {
-    if (!it.value().is_object()) lubs.fail(it.key(), "must be an object");
-    g.lubricants.emplace(it.key(), read_lubricant(json::Node(it.value(), path, "/lubricants/" + it.key()), it.key()));
-  }
+  for (const auto& id : lubs.keys()) g.lubricants.emplace(id, read_lubricant(lubs.child(id), id));
   if (g.lubricants.empty()) lubs.fail("", "at least one lubricant is needed");
   g.oil = root.string("oil");
   if (g.lubricants.count(g.oil) == 0) root.fail("oil", fmt::format("unknown lubricant '{}'", g.oil));
@@ -213,9 +210,13 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
     c.method = n.one_of_or("method", {"changenet", "iso_tr14179"}, "changenet");
     c.immersion = n.one_of_or("immersion", {"given", "rectangular_sump"}, "given");
     c.oil_volume_l = n.number("oil_volume_l", 0.0, 1000.0, true);
+    // The fields of the other immersion model would be silently ignored: refuse them.
     if (c.immersion == "given") {
       c.depth_mm = n.number("depth_mm", 0.0, 1000.0, true);
+      for (const auto* key : {"sump_length_mm", "sump_width_mm", "sump_floor_below_axis_mm"})
+        n.reject_if_present(key, "only used with \"immersion\": \"rectangular_sump\"");
     } else {
+      n.reject_if_present("depth_mm", "only used with \"immersion\": \"given\"");
       c.sump_length_mm = n.number("sump_length_mm", 0.0, 1e4, true);
       c.sump_width_mm = n.number("sump_width_mm", 0.0, 1e4, true);
       c.sump_floor_below_axis_mm = n.number("sump_floor_below_axis_mm", 0.0, 1e4, true);
@@ -249,12 +250,10 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
   }
   if (root.has("effects")) {
     const json::Node fx = root.child("effects");
-    for (auto it = fx.raw().begin(); it != fx.raw().end(); ++it) {
-      if (it.key() == "comment") continue;
-      g.effects[it.key()] = fx.number(it.key(), -100.0, 100.0);
-    }
+    for (const auto& id : fx.keys()) g.effects[id] = fx.number(id, -100.0, 100.0);
   }
   for (const auto& n : root.optional_array("assumptions")) g.assumptions.push_back({n.string("field"), n.string("comment")});
+  root.check_known_keys();  // after every reader above has asked for its keys
   (void)g.overall_ratio();  // validates the kinematic chain
   return g;
 }

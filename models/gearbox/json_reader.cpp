@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "lib/error.h"
+#include "models/gearbox/spelling.h"
 
 namespace edrive::json {
 
@@ -36,9 +37,60 @@ void Node::fail(const std::string& key, const std::string& problem) const {
   throw InputError(fmt::format("{}: {}{}{}: {}", file_, path_.empty() ? "" : path_, key.empty() ? "" : "/", key, problem));
 }
 
-bool Node::has(const std::string& key) const { return j_->is_object() && j_->contains(key); }
+bool Node::has(const std::string& key) const {
+  note(key);
+  return j_->is_object() && j_->contains(key);
+}
+
+const nlohmann::json& Node::raw() const {
+  ledger_->whole.insert(path_);
+  return *j_;
+}
+
+std::vector<std::string> Node::keys() const {
+  if (!j_->is_object()) fail("", "must be an object");
+  std::vector<std::string> out;
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    if (it.key() == "comment") continue;
+    note(it.key());
+    out.push_back(it.key());
+  }
+  return out;
+}
+
+void Node::reject_if_present(const std::string& key, const std::string& why) const {
+  if (has(key)) fail(key, why);
+}
+
+void Node::check_known_keys() const { check_object(*j_, path_); }
+
+void Node::check_object(const nlohmann::json& j, const std::string& path) const {
+  if (ledger_->whole.count(path) != 0) return;
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) check_object(j[i], fmt::format("{}/{}", path, i));
+    return;
+  }
+  if (!j.is_object()) return;
+  const auto found = ledger_->asked.find(path);
+  const std::set<std::string> none;
+  const std::set<std::string>& asked = found == ledger_->asked.end() ? none : found->second;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() == "comment") continue;
+    if (asked.count(it.key()) == 0) {
+      const std::vector<std::string> known(asked.begin(), asked.end());
+      const auto suggestion = closest_name(it.key(), known);
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(fmt::format("{}: {}/{}: unknown key{}", file_, path, it.key(),
+                                   suggestion ? fmt::format("; did you mean '{}'?", *suggestion)
+                                              : fmt::format(" (known here: {})", list.empty() ? "comment" : list + ", comment")));
+    }
+    check_object(it.value(), path + "/" + it.key());
+  }
+}
 
 const nlohmann::json& Node::member(const std::string& key) const {
+  note(key);
   if (!j_->is_object()) fail("", "must be an object");
   auto it = j_->find(key);
   if (it == j_->end()) fail(key, "required field is missing");
@@ -48,7 +100,7 @@ const nlohmann::json& Node::member(const std::string& key) const {
 Node Node::child(const std::string& key) const {
   const auto& m = member(key);
   if (!m.is_object()) fail(key, "must be an object");
-  return Node(m, file_, path_ + "/" + key);
+  return Node(m, file_, path_ + "/" + key, ledger_);
 }
 
 std::vector<Node> Node::array(const std::string& key) const {
@@ -57,7 +109,7 @@ std::vector<Node> Node::array(const std::string& key) const {
   std::vector<Node> out;
   for (std::size_t i = 0; i < m.size(); ++i) {
     if (!m[i].is_object()) fail(fmt::format("{}/{}", key, i), "must be an object");
-    out.emplace_back(m[i], file_, fmt::format("{}/{}/{}", path_, key, i));
+    out.push_back(Node(m[i], file_, fmt::format("{}/{}/{}", path_, key, i), ledger_));
   }
   return out;
 }
@@ -109,6 +161,16 @@ int Node::integer(const std::string& key, int lo, int hi) const {
   const auto v = m.get<long long>();
   if (v < lo || v > hi) fail(key, fmt::format("must be in {}..{} (got {})", lo, hi, v));
   return static_cast<int>(v);
+}
+
+std::pair<double, double> Node::interval(const std::string& key, double lo, double hi) const {
+  const auto& m = member(key);
+  if (!m.is_array() || m.size() != 2 || !m[0].is_number() || !m[1].is_number())
+    fail(key, fmt::format("must be a pair of numbers [low, high] (got {})", m.dump()));
+  const double a = m[0].get<double>(), b = m[1].get<double>();
+  if (!(a >= lo && b <= hi)) fail(key, fmt::format("must lie within [{}, {}] (got [{}, {}])", lo, hi, a, b));
+  if (!(a < b)) fail(key, fmt::format("low end {} must be below the high end {}", a, b));
+  return {a, b};
 }
 
 bool Node::boolean_or(const std::string& key, bool fallback) const {

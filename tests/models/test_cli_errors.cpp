@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/models/edited_data_file.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -119,8 +120,23 @@ TEST(CliErrors, TimeSeriesDiagnosisNeedsAMeasuredOilTemperature) {
 }
 
 TEST(CliErrors, ThermalRunOnADataFileWithoutThermalSectionNamesIt) {
-  const std::string f = edited_model("no_thermal.json", R"("thermal": {)", R"("thermal_removed": {)");
+  // Removed, not renamed: an unknown key would be refused before the thermal command looks for the section.
+  const std::string f = edrive::test::edited_erad2450("no_thermal.json", [](nlohmann::json& j) { j.erase("thermal"); });
   expect_failure(run("thermal --model " + f), "\"thermal\" section");
+}
+
+}  // namespace
+
+// Strict data files (docs/gearbox-template.md "Strictness").
+namespace {
+
+TEST(CliErrors, UnknownKeyNamesTheClosestKnownOne) {
+  const std::string f = edrive::test::edited_erad2450("cli_unknown.json", [](nlohmann::json& j) { j["stages"][0]["R_a_mu"] = 5; });
+  const CliRun r = run("map --quiet --model " + f);
+  expect_failure(r, f + ": /stages/0/R_a_mu: unknown key; did you mean 'R_a_um'?");
+  EXPECT_LE(r.code, 127) << r.output;
+  const std::string top = edrive::test::edited_erad2450("cli_unknown_top.json", [](nlohmann::json& j) { j["bearing"] = nlohmann::json::array(); });
+  expect_failure(run("compare --quiet --model " + top), top + ": /bearing: unknown key; did you mean 'bearings'?");
 }
 
 }  // namespace
