@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "lib/error.h"
+#include "models/gearbox/gearbox_consistency.h"
 #include "models/gearbox/json_reader.h"
 
 namespace edrive::gearbox {
@@ -255,6 +256,7 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
   for (const auto& n : root.optional_array("assumptions")) g.assumptions.push_back({n.string("field"), n.string("comment")});
   root.check_known_keys();  // after every reader above has asked for its keys
   (void)g.overall_ratio();  // validates the kinematic chain
+  check_consistency(g);
   return g;
 }
 

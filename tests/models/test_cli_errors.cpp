@@ -127,7 +127,7 @@ TEST(CliErrors, ThermalRunOnADataFileWithoutThermalSectionNamesIt) {
 
 }  // namespace
 
-// Strict data files (docs/gearbox-template.md "Strictness").
+// Strict data files (docs/gearbox-template.md "Strictness", "Consistency checks").
 namespace {
 
 TEST(CliErrors, UnknownKeyNamesTheClosestKnownOne) {
@@ -137,6 +137,13 @@ TEST(CliErrors, UnknownKeyNamesTheClosestKnownOne) {
   EXPECT_LE(r.code, 127) << r.output;
   const std::string top = edrive::test::edited_erad2450("cli_unknown_top.json", [](nlohmann::json& j) { j["bearing"] = nlohmann::json::array(); });
   expect_failure(run("compare --quiet --model " + top), top + ": /bearing: unknown key; did you mean 'bearings'?");
+}
+
+TEST(CliErrors, ImmersionDeeperThanTheTipRadiusIsRefused) {
+  const std::string f = edrive::test::edited_erad2450("cli_depth.json", [](nlohmann::json& j) { j["churning"]["depth_mm"] = 500; });
+  const CliRun r = run("map --quiet --model " + f);
+  expect_failure(r, f + ": /churning/depth_mm: immersion depth 500 mm exceeds the tip radius d_a/2 = 113.613 mm");
+  EXPECT_LE(r.code, 127) << r.output;
 }
 
 }  // namespace
