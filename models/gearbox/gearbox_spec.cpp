@@ -66,6 +66,23 @@ LubricantSpec read_lubricant(const json::Node& n, const std::string& id) {
   return s;
 }
 
+RatingSpec read_rating(const json::Node& n) {
+  RatingSpec r;
+  auto limit = [&](const char* key, double hi) -> std::optional<double> {
+    if (!n.has(key)) return std::nullopt;
+    return n.number(key, 0.0, hi, true);
+  };
+  r.max_input_torque_Nm = limit("max_input_torque_Nm", 1e6);
+  r.max_output_torque_Nm = limit("max_output_torque_Nm", 1e7);
+  r.max_input_speed_rpm = limit("max_input_speed_rpm", 1e6);
+  r.max_output_speed_rpm = limit("max_output_speed_rpm", 1e6);
+  if (n.has("oil_temp_C")) r.oil_temp_C = n.interval("oil_temp_C", -60.0, 250.0);
+  r.comment = n.string_or("comment", "");
+  if (!r.max_input_torque_Nm && !r.max_output_torque_Nm && !r.max_input_speed_rpm && !r.max_output_speed_rpm && !r.oil_temp_C)
+    n.fail("", "a rating needs at least one limit (max_input_torque_Nm, max_output_torque_Nm, max_input_speed_rpm, max_output_speed_rpm, oil_temp_C)");
+  return r;
+}
+
 }  // namespace
 
 GearboxSpec read_gearbox_spec(const std::string& path) {
@@ -253,6 +270,7 @@ GearboxSpec read_gearbox_spec(const std::string& path) {
     const json::Node fx = root.child("effects");
     for (const auto& id : fx.keys()) g.effects[id] = fx.number(id, -100.0, 100.0);
   }
+  if (root.has("rating")) g.rating = read_rating(root.child("rating"));
   for (const auto& n : root.optional_array("assumptions")) g.assumptions.push_back({n.string("field"), n.string("comment")});
   root.check_known_keys();  // after every reader above has asked for its keys
   (void)g.overall_ratio();  // validates the kinematic chain

@@ -96,6 +96,16 @@ struct ThermalSpec {
   std::string comment;
 };
 
+// The envelope the gearbox is rated for (docs/gearbox-template.md "Rating"). Measured rows outside it are refused
+// by the commands that read measured maps unless the user passes --allow-outside-rating. Each limit is optional;
+// torque and speed limits may be given at the input (e-machine) or at the output flange.
+struct RatingSpec {
+  std::optional<double> max_input_torque_Nm, max_output_torque_Nm;
+  std::optional<double> max_input_speed_rpm, max_output_speed_rpm;
+  std::optional<std::pair<double, double>> oil_temp_C;  // [low, high]
+  std::string comment;
+};
+
 struct Assumption {
   std::string field;
   std::string comment;
@@ -118,6 +128,7 @@ struct GearboxSpec {
   std::string oil;  // lubricant id of the gearbox oil (gears, churning)
   std::vector<Assumption> assumptions;
   std::optional<ThermalSpec> thermal;     // the lumped thermal network, if the data file has one
+  std::optional<RatingSpec> rating;       // the rated envelope, if the data file has one
   std::map<std::string, double> effects;  // diagnosis effects switched on (id -> beta), applied by the builder
 
   const GearSpec& gear(const std::string& id) const;

@@ -141,5 +141,22 @@ TEST(GearboxConsistency, DuplicateIds) {
   expect_refused("c_dup.json", [](json& j) { j["bearings"][1]["id"] = "B01"; }, {"/bearings/1/id: 'B01' is used twice"});
 }
 
+TEST(GearboxRating, TheShippedRatingIsRead) {
+  const auto g = gearbox::read_gearbox_spec(test::shipped_erad2450());
+  ASSERT_TRUE(g.rating.has_value());
+  EXPECT_EQ(g.rating->max_input_torque_Nm, 626.0);
+  EXPECT_EQ(g.rating->max_input_speed_rpm, 16500.0);
+  ASSERT_TRUE(g.rating->oil_temp_C.has_value());
+  EXPECT_EQ(g.rating->oil_temp_C->first, 0.0);
+  EXPECT_EQ(g.rating->oil_temp_C->second, 120.0);
+}
+
+TEST(GearboxRating, BadRatingValuesAreRefused) {
+  expect_refused("r_temp.json", [](json& j) { j["rating"]["oil_temp_C"] = {120, 0}; }, {"/rating/oil_temp_C: low end 120 must be below the high end 0"});
+  expect_refused("r_temp1.json", [](json& j) { j["rating"]["oil_temp_C"] = 40; }, {"/rating/oil_temp_C: must be a pair of numbers [low, high] (got 40)"});
+  expect_refused("r_neg.json", [](json& j) { j["rating"]["max_input_torque_Nm"] = -626; }, {"/rating/max_input_torque_Nm: must be > 0 (got -626)"});
+  expect_refused("r_empty.json", [](json& j) { j["rating"] = {{"comment", "nothing"}}; }, {"/rating: a rating needs at least one limit"});
+}
+
 }  // namespace
 }  // namespace edrive

@@ -82,11 +82,13 @@ TEST(StrictGearboxFile, MisspelledTopLevelKeyIsRefused) {
   expect_error<InputError>([&] { gearbox::read_gearbox_spec(f); }, {f + ": /bearing: unknown key; did you mean 'bearings'?"});
 }
 
-TEST(StrictGearboxFile, MisspelledKeysInLubricantAndThermalAreRefused) {
+TEST(StrictGearboxFile, MisspelledKeysInLubricantThermalAndRatingAreRefused) {
   const auto lub = edited_erad2450("strict_lub.json", [](nlohmann::json& j) { j["lubricants"]["oil"]["walter_c"] = 0.8; });
   expect_error<InputError>([&] { gearbox::read_gearbox_spec(lub); }, {lub + ": /lubricants/oil/walter_c: unknown key; did you mean 'walther_c'?"});
   const auto th = edited_erad2450("strict_thermal.json", [](nlohmann::json& j) { j["thermal"]["oil"]["fill_temp_K"] = 288; });
   expect_error<InputError>([&] { gearbox::read_gearbox_spec(th); }, {th + ": /thermal/oil/fill_temp_K: unknown key; did you mean 'fill_temp_C'?"});
+  const auto rt = edited_erad2450("strict_rating.json", [](nlohmann::json& j) { j["rating"]["max_input_speed"] = 1; });
+  expect_error<InputError>([&] { gearbox::read_gearbox_spec(rt); }, {rt + ": /rating/max_input_speed: unknown key; did you mean 'max_input_speed_rpm'?"});
 }
 
 TEST(StrictGearboxFile, CommentsAreAllowedEverywhere) {
