@@ -1,12 +1,14 @@
 #include "models/cli/bench_commands.h"
 #include "models/cli/cli_common.h"
 #include "models/cli/cycle_command.h"
+#include "models/cli/measured_input.h"
 #include "models/cli/thermal_command.h"
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -43,8 +45,7 @@ void add_common(CLI::App* c, CommonOptions& o) {
   c->add_flag("--quiet", o.quiet, "no tables on the terminal");
 }
 
-std::unique_ptr<gearbox::GearboxBench> make_bench(const CommonOptions& o) {
-  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
+std::unique_ptr<gearbox::GearboxBench> make_bench(const CommonOptions& o, const gearbox::GearboxSpec& spec) {
   auto bench = std::make_unique<gearbox::GearboxBench>(spec);
   if (!o.factors.empty())
     for (const auto& [cls, f] : analysis::read_factors(o.factors)) bench->set_class_factor(cls, f);
@@ -68,7 +69,7 @@ struct MapOptions {
 };
 
 int run_map(const MapOptions& o, std::ostream& os) {
-  auto bench = make_bench(o.common);
+  auto bench = make_bench(o.common, gearbox::read_gearbox_spec(o.common.model));
   analysis::MapGrid grid;
   grid.temperatures_C = o.temps;
   grid.modes.clear();
@@ -109,6 +110,7 @@ struct CompareOptions {
   CommonOptions common;
   std::string measured = default_measured();
   std::string out = "compare.csv";
+  bool allow_outside_rating = false;
 };
 
 analysis::Comparison run_comparison(gearbox::GearboxBench& bench, const analysis::MeasuredMap& m) {
@@ -129,8 +131,9 @@ void print_comparison(const analysis::Comparison& c, std::ostream& os) {
 }
 
 int run_compare(const CompareOptions& o, std::ostream& os) {
-  const analysis::MeasuredMap m = analysis::read_measured_map(o.measured);
-  auto bench = make_bench(o.common);
+  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.common.model);
+  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  auto bench = make_bench(o.common, spec);
   const analysis::Comparison c = run_comparison(*bench, m);
   if (!o.common.quiet) print_comparison(c, os);
   report_warnings(*bench, os);
@@ -147,11 +150,16 @@ struct CalibrateOptions {
   std::string validate;
   std::vector<std::string> classes{"mesh", "churning", "bearings", "seals"};
   std::string factors_out = "factors.json";
+  bool allow_outside_rating = false;
 };
 
 int run_calibrate(const CalibrateOptions& o, std::ostream& os) {
-  const analysis::MeasuredMap m = analysis::read_measured_map(o.measured);
-  auto bench = make_bench(o.common);
+  const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.common.model);
+  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  // The validation map is checked before the fit, so a refused row costs no calibration run.
+  const std::optional<analysis::MeasuredMap> v =
+      o.validate.empty() ? std::nullopt : std::optional(read_measured_for(o.validate, spec, o.allow_outside_rating, os));
+  auto bench = make_bench(o.common, spec);
   analysis::CalibrationOptions co;
   co.classes = o.classes;
   const auto t0 = clock_type::now();
@@ -173,12 +181,11 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os) {
   os << fmt::format("MAPE before {:.1f} %, after {:.1f} % (in sample)\n", r.mape_before_pct, r.mape_after_pct);
   nlohmann::json j = analysis::calibration_json(r);
   j["wall_s"] = wall;
-  if (!o.validate.empty()) {
-    const analysis::MeasuredMap v = analysis::read_measured_map(o.validate);
-    const auto after = run_comparison(*bench, v);
+  if (v) {
+    const auto after = run_comparison(*bench, *v);
     for (const auto& c : r.classes) bench->set_class_factor(c, 1.0);
-    const auto before = run_comparison(*bench, v);
-    os << fmt::format("validation on {} ({} points): MAPE before {:.1f} %, after {:.1f} %\n", o.validate, v.points.size(),
+    const auto before = run_comparison(*bench, *v);
+    os << fmt::format("validation on {} ({} points): MAPE before {:.1f} %, after {:.1f} %\n", o.validate, v->points.size(),
                       before.mape_pct, after.mape_pct);
     j["validation_mape_before_pct"] = before.mape_pct;
     j["validation_mape_after_pct"] = after.mape_pct;
@@ -259,6 +266,7 @@ std::function<int()> add_bench_commands(CLI::App& app) {
   add_common(cmp, cmp_opts->common);
   cmp->add_option("--measured", cmp_opts->measured, "measured map (CSV)")->capture_default_str();
   cmp->add_option("--out", cmp_opts->out, "per-point CSV output")->capture_default_str();
+  cmp->add_flag("--allow-outside-rating", cmp_opts->allow_outside_rating, kAllowOutsideRatingHelp);
 
   auto cal_opts = std::make_shared<CalibrateOptions>();
   auto* cal = app.add_subcommand("calibrate", "fit multiplicative factors per loss class to a measured map");
@@ -267,6 +275,7 @@ std::function<int()> add_bench_commands(CLI::App& app) {
   cal->add_option("--validate", cal_opts->validate, "measured map not used for the fit (out-of-sample MAPE)");
   cal->add_option("--classes", cal_opts->classes, "loss classes to fit")->delimiter(',')->capture_default_str();
   cal->add_option("--factors-out", cal_opts->factors_out, "where to write the fitted factors")->capture_default_str();
+  cal->add_flag("--allow-outside-rating", cal_opts->allow_outside_rating, kAllowOutsideRatingHelp);
 
   auto demo_dir = std::make_shared<std::string>("out");
   auto* demo = app.add_subcommand("demo", "the bundled eRAD2450 case study: map, comparison, calibration, thermal run, WLTC");

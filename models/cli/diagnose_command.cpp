@@ -1,5 +1,6 @@
 #include "models/cli/diagnose_command.h"
 #include "models/cli/cli_common.h"
+#include "models/cli/measured_input.h"
 
 #include <chrono>
 #include <cmath>
@@ -40,6 +41,7 @@ struct DiagnoseOptions {
   bool no_refit = false;
   int nonlinear_trials = 0;
   bool profile = true;
+  bool allow_outside_rating = false;
   diagnose::NoiseModel noise;
 };
 
@@ -130,7 +132,7 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   const auto t0 = std::chrono::steady_clock::now();
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
   gearbox::GearboxBench bench(spec);
-  analysis::MeasuredMap m = analysis::read_measured_map(o.measured);
+  analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
   const int filled = apply_noise_model(m, o.noise, bench.ratio());
   diagnose::Options opt;
   opt.seed = o.seed;
@@ -260,6 +262,7 @@ std::function<int()> add_diagnose_commands(CLI::App& app) {
   diag->add_option("--csv", d->csv, "per-point table before/after");
   diag->add_option("--plots", d->plots, "directory for deviation maps before/after");
   diag->add_option("--apply", d->apply, "write a copy of the data file with the accepted effects switched on");
+  diag->add_flag("--allow-outside-rating", d->allow_outside_rating, kAllowOutsideRatingHelp);
   add_noise_options(diag, d->noise);
 
   auto s = std::make_shared<SynthOptions>();

@@ -127,23 +127,81 @@ TEST(CliErrors, ThermalRunOnADataFileWithoutThermalSectionNamesIt) {
 
 }  // namespace
 
-// Strict data files (docs/gearbox-template.md "Strictness", "Consistency checks").
+// Strict data files and measured rows against the rating (docs/gearbox-template.md "Strictness", "Rating").
 namespace {
+
+// A refusal: exit code 1..127 (not a crash, not success) and every fragment in the output.
+void expect_refusal(const CliRun& r, const std::vector<std::string>& fragments) {
+  EXPECT_GE(r.code, 1) << r.output;
+  EXPECT_LE(r.code, 127) << r.output;
+  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "expected '" << f << "' in: " << r.output;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+const std::string kMeasuredHeader = "output_torque_Nm,output_speed_rpm,oil_temp_C,loss_W\n";
 
 TEST(CliErrors, UnknownKeyNamesTheClosestKnownOne) {
   const std::string f = edrive::test::edited_erad2450("cli_unknown.json", [](nlohmann::json& j) { j["stages"][0]["R_a_mu"] = 5; });
-  const CliRun r = run("map --quiet --model " + f);
-  expect_failure(r, f + ": /stages/0/R_a_mu: unknown key; did you mean 'R_a_um'?");
-  EXPECT_LE(r.code, 127) << r.output;
+  expect_refusal(run("map --quiet --model " + f), {f + ": /stages/0/R_a_mu: unknown key; did you mean 'R_a_um'?"});
   const std::string top = edrive::test::edited_erad2450("cli_unknown_top.json", [](nlohmann::json& j) { j["bearing"] = nlohmann::json::array(); });
-  expect_failure(run("compare --quiet --model " + top), top + ": /bearing: unknown key; did you mean 'bearings'?");
+  expect_refusal(run("compare --quiet --model " + top), {top + ": /bearing: unknown key; did you mean 'bearings'?"});
 }
 
 TEST(CliErrors, ImmersionDeeperThanTheTipRadiusIsRefused) {
   const std::string f = edrive::test::edited_erad2450("cli_depth.json", [](nlohmann::json& j) { j["churning"]["depth_mm"] = 500; });
-  const CliRun r = run("map --quiet --model " + f);
-  expect_failure(r, f + ": /churning/depth_mm: immersion depth 500 mm exceeds the tip radius d_a/2 = 113.613 mm");
-  EXPECT_LE(r.code, 127) << r.output;
+  expect_refusal(run("map --quiet --model " + f), {f + ": /churning/depth_mm: immersion depth 500 mm exceeds the tip radius d_a/2 = 113.613 mm"});
+}
+
+TEST(CliErrors, MeasuredRowOutsideTheRatingIsRefusedByEveryCommand) {
+  const std::string m = temp_file("cli_rating.csv", kMeasuredHeader + "50,110,40,58\n1e12,500,40,900\n");
+  const std::vector<std::string> why{m + ":3: output_torque_Nm = 1e+12 N m is above the rated 5568.15 N m", "rating/max_input_torque_Nm = 626 N m",
+                                     "--allow-outside-rating"};
+  const std::string out = ::testing::TempDir() + "never_rating.csv";
+  std::filesystem::remove(out);
+  const CliRun cmp = run("compare --measured " + m + " --out " + out);
+  expect_refusal(cmp, why);
+  EXPECT_EQ(cmp.output.find("MAPE"), std::string::npos) << cmp.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  expect_refusal(run("calibrate --measured " + m + " --factors-out " + out), why);
+  expect_refusal(run("calibrate --validate " + m + " --factors-out " + out), why);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  expect_refusal(run("diagnose --measured " + m + " --csv " + out), why);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliErrors, AllowOutsideRatingTurnsTheRefusalIntoOneWarningWithTheRowCount) {
+  const std::string m = temp_file("cli_allow.csv", kMeasuredHeader + "50,110,40,58\n6000,110,40,900\n100,532,40,700\n6500,110,40,1000\n");
+  const std::string out = ::testing::TempDir() + "allowed_compare.csv";
+  const CliRun cmp = run("compare --quiet --allow-outside-rating --measured " + m + " --out " + out);
+  EXPECT_EQ(cmp.code, 0) << cmp.output;
+  EXPECT_EQ(count(cmp.output, "outside the rating"), 1u) << cmp.output;
+  EXPECT_NE(cmp.output.find("warning: " + m + ": 2 row(s) outside the rating, used because of --allow-outside-rating: output_torque_Nm above 5568.15 N m"),
+            std::string::npos) << cmp.output;
+  EXPECT_NE(cmp.output.find("line(s) 3, 5"), std::string::npos) << cmp.output;
+  const CliRun cal = run("calibrate --allow-outside-rating --classes mesh --measured " + m + " --factors-out " + ::testing::TempDir() + "allowed_factors.json");
+  EXPECT_EQ(cal.code, 0) << cal.output;
+  EXPECT_EQ(count(cal.output, "outside the rating"), 1u) << cal.output;
+  EXPECT_NE(run("diagnose --help").output.find("--allow-outside-rating"), std::string::npos);
+}
+
+TEST(CliErrors, WithoutRatingARowBeyondTheDataEnvelopeIsWarnedWithItsLine) {
+  const std::string f = edrive::test::edited_erad2450("cli_norating.json", [](nlohmann::json& j) { j.erase("rating"); });
+  const std::string m = temp_file("cli_envelope.csv", kMeasuredHeader + "50,110,40,58\n20000,110,40,900\n");
+  const CliRun r = run("compare --quiet --model " + f + " --measured " + m + " --out " + ::testing::TempDir() + "envelope_compare.csv");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + m + ": 1 row(s) beyond the envelope the gearbox data implies"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("output_torque_Nm above 13889.5 N m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line(s) 3"), std::string::npos) << r.output;
+}
+
+TEST(CliErrors, CoastRowWithLossAboveItsInputPowerIsRefused) {
+  const std::string m = temp_file("cli_coast.csv", kMeasuredHeader + "-10,100,40,200\n");
+  expect_refusal(run("compare --quiet --allow-outside-rating --measured " + m), {m + ":2: loss_W = 200 is not below the input power 104.72 W"});
 }
 
 }  // namespace
