@@ -11,6 +11,50 @@
 
 namespace edrive::json {
 
+namespace {
+
+// Refuses a key given twice in one object while parsing: nlohmann::json would keep the last value silently.
+// Follows the path of the current value (object keys, array indices) to name where it happened.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string file) : file_(std::move(file)) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (event == E::object_start || event == E::array_start || event == E::value) count_array_element();
+    if (event == E::object_start) frames_.push_back({false, 0, {}, ""});
+    if (event == E::array_start) frames_.push_back({true, 0, {}, ""});
+    if (event == E::object_end || event == E::array_end) frames_.pop_back();
+    if (event == E::key) {
+      Frame& f = frames_.back();
+      f.key = parsed.get<std::string>();
+      if (!f.keys.insert(f.key).second)
+        throw InputError(fmt::format("{}: {}: duplicate key (the later value would silently replace the first)", file_, path()));
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t next_index;
+    std::set<std::string> keys;
+    std::string key;
+  };
+  void count_array_element() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().next_index;
+  }
+  std::string path() const {
+    std::string p;
+    for (const auto& f : frames_) p += "/" + (f.array ? std::to_string(f.next_index - 1) : f.key);
+    return p;
+  }
+  std::string file_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 nlohmann::json parse_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open file", path));
@@ -19,7 +63,7 @@ nlohmann::json parse_file(const std::string& path) {
   const std::string text = ss.str();
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(fmt::format("{}: empty file", path));
   try {
-    return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
+    return nlohmann::json::parse(text, DuplicateKeyCheck(path), true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset into line and column.
     const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());

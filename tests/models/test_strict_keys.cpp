@@ -2,6 +2,9 @@
 // (docs/gearbox-template.md "Strictness"); "comment" is allowed everywhere.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "lib/error.h"
 #include "models/analysis/map_io.h"
 #include "models/gearbox/gearbox_spec.h"
@@ -106,6 +109,19 @@ TEST(StrictGearboxFile, FieldsOfTheOtherImmersionModelAreRefused) {
   const auto f = edited_erad2450("strict_sump.json", [](nlohmann::json& j) { j["churning"]["sump_width_mm"] = 80; });
   expect_error<InputError>([&] { gearbox::read_gearbox_spec(f); },
                            {f + ": /churning/sump_width_mm: only used with \"immersion\": \"rectangular_sump\""});
+}
+
+TEST(StrictGearboxFile, DuplicateKeyIsRefusedWithItsPath) {
+  // nlohmann::json alone would keep the second value (24 mm) without a word.
+  std::ifstream in(test::shipped_erad2450());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(R"("b_mm": 42)");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, R"("b_mm": 42, "b_mm": 24)");
+  const auto f = test::write_temp_text("strict_duplicate.json", text);
+  expect_error<InputError>([&] { gearbox::read_gearbox_spec(f); }, {f + ": /gears/0/b_mm: duplicate key"});
+  const auto nested = test::write_temp_text("strict_duplicate2.json", R"({"a": [1, {"x": 1}, [2, {"y": 1, "y": 2}]]})");
+  expect_error<InputError>([&] { json::parse_file(nested); }, {nested + ": /a/2/1/y: duplicate key"});
 }
 
 TEST(StrictFactorsFile, UnknownKeyIsRefused) {
