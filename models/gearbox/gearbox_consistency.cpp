@@ -41,6 +41,18 @@ double base_radius_mm(const GearSpec& s) {
 // Two parts centred at x1, x2 with widths w1, w2 overlap when their centres are closer than half the width sum.
 bool overlap(double x1, double w1, double x2, double w2) { return std::abs(x1 - x2) < 0.5 * (w1 + w2); }
 
+// A gear's face must not run into a bearing on its shaft. Tapered roller bearings are left out: their x_mm may
+// be the pressure centre, which lies up to about a ring width away from the middle of the rings.
+void check_gear_clears_bearings(const GearboxSpec& g, std::size_t i) {
+  const GearSpec& s = g.gears[i];
+  for (const auto& b : g.bearings) {
+    if (b.shaft != s.shaft || !b.x_mm || b.type == "tapered_roller" || !(b.B_mm > 0.0)) continue;
+    if (overlap(s.x_mm, s.b_mm, *b.x_mm, b.B_mm))
+      fail(g, fmt::format("/gears/{}/x_mm", i), fmt::format("gear '{}' (x {} mm, width {} mm) overlaps bearing '{}' (x {} mm, width {} mm) on shaft '{}'",
+                                                            s.id, s.x_mm, s.b_mm, b.id, *b.x_mm, b.B_mm, s.shaft));
+  }
+}
+
 void check_gear(const GearboxSpec& g, std::size_t i) {
   const GearSpec& s = g.gears[i];
   const std::string at = fmt::format("/gears/{}", i);
@@ -150,6 +162,7 @@ void check_shafts(const GearboxSpec& g) {
 void check_consistency(const GearboxSpec& g) {
   check_shafts(g);
   for (std::size_t i = 0; i < g.gears.size(); ++i) check_gear(g, i);
+  for (std::size_t i = 0; i < g.gears.size(); ++i) check_gear_clears_bearings(g, i);
   for (std::size_t i = 0; i < g.stages.size(); ++i) check_stage(g, i);
   for (std::size_t i = 0; i < g.stages.size(); ++i) check_mesh(g, i);
   for (std::size_t i = 0; i < g.supports.size(); ++i) check_support(g, i);

@@ -65,6 +65,12 @@ TEST(GearboxConsistency, GearsOverlapOnTheirShaft) {
                  {"/gears/2/x_mm: gear 's2_pinion' (x 60 mm, width 51 mm) overlaps gear 's1_wheel' (x 40 mm, width 39 mm) on shaft 'intermediate'"});
 }
 
+TEST(GearboxConsistency, GearRunsIntoABearingOnItsShaft) {
+  // s1_pinion (42 mm wide) moved to 20 mm: 10 mm from the cylindrical roller bearing B11 (16 mm wide) < (42 + 16) / 2.
+  expect_refused("c_gear_bearing.json", [](json& j) { j["gears"][0]["x_mm"] = 20; },
+                 {"/gears/0/x_mm: gear 's1_pinion' (x 20 mm, width 42 mm) overlaps bearing 'B11' (x 10 mm, width 16 mm) on shaft 'input'"});
+}
+
 TEST(GearboxConsistency, CentreDistanceBelowTheSumOfTheBaseRadii) {
   expect_refused("c_a90.json", [](json& j) { j["stages"][0]["centre_distance_mm"] = 90; },
                  {"/stages/0/centre_distance_mm: centre distance 90 mm of stage 'stage1' is not above the sum of the base radii r_b1 + r_b2 = 98.087 mm"});
@@ -117,9 +123,9 @@ TEST(GearboxConsistency, SupportWithOneBearingTwice) {
 }
 
 TEST(GearboxConsistency, SupportBearingsOverlapAxially) {
-  // B12 (23 mm wide) moved to 20 mm: 10 mm from B11 (16 mm wide), less than (16 + 23) / 2 = 19.5 mm.
-  expect_refused("c_bear.json", [](json& j) { j["bearings"][3]["x_mm"] = 20; },
-                 {"/supports/0/bearing_b: bearing 'B12' (x 20 mm, width 23 mm) overlaps bearing 'B11' (x 10 mm, width 16 mm)"});
+  // B22 moved to 25 mm: 15 mm from B21, less than (23 + 23) / 2 = 23 mm (tapered: no gear-bearing check interferes).
+  expect_refused("c_bear.json", [](json& j) { j["bearings"][5]["x_mm"] = 25; },
+                 {"/supports/1/bearing_b: bearing 'B22' (x 25 mm, width 23 mm) overlaps bearing 'B21' (x 10 mm, width 23 mm)"});
 }
 
 TEST(GearboxConsistency, ShaftCoupledToItself) {
