@@ -131,8 +131,8 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   if (!o.runs.empty()) return run_time_series_diagnosis(o, os);
   const auto t0 = std::chrono::steady_clock::now();
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
-  gearbox::GearboxBench bench(spec);
   analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  gearbox::GearboxBench bench(spec);
   const int filled = apply_noise_model(m, o.noise, bench.ratio());
   diagnose::Options opt;
   opt.seed = o.seed;
