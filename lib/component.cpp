@@ -9,6 +9,11 @@
 
 namespace edrive {
 
+WarningLog* Component::listening_warning_log() const {
+  WarningLog& log = model_->warning_log();
+  return log.listening() ? &log : nullptr;
+}
+
 Component::Component(const ComponentContext& ctx) : model_(ctx.model), name_(ctx.full_name) {
   if (model_ == nullptr) throw ModelError("component '" + name_ + "' constructed without a model");
 }

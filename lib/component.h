@@ -9,12 +9,17 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "lib/dual.h"
 #include "lib/local_view.h"
 #include "lib/parameter_set.h"
 #include "lib/ports.h"
+#include "lib/warning_log.h"
 
 namespace edrive {
 
@@ -133,11 +138,9 @@ class Component {
   ParamRef parameter(const std::string& name, const std::string& unit, double value, Range range,
                      const std::string& description = "");
 
-  // Messages a component wants the user to see once per run (e.g. a correlation used outside its validity
-  // range). The tools print them after a run (Model::warnings()).
-  virtual std::vector<std::string> warnings() const { return {}; }
-  // Forgets the recorded messages; the model calls it after its structural probe at assembly (random states).
-  virtual void clear_warnings() const {}
+  // The model's warning log while it listens (it evaluates the components at an occasion's state), else
+  // nullptr. For property helpers a component embeds (declare_lubricant()), which report as that component.
+  WarningLog* listening_warning_log() const;
 
   // Called by the model at assembly.
   ComponentLayout& layout() { return layout_; }
@@ -149,6 +152,19 @@ class Component {
   EqRef equation(const std::string& name);
   ModeRef mode(const std::string& name, int initial, int min, int max);
   void declare_zero_crossings(int n) { num_zero_crossings_ = n; }
+
+  // Reports a warning for the user (e.g. a correlation used outside its validity range) into the model's
+  // warning log; call it from the double evaluation of the residual whenever the condition holds: the log
+  // counts the occasions (operating points, output times) it holds at and shows each distinct warning once.
+  // `message` is fixed text (it identifies the warning); `detail` formats the values at this evaluation,
+  // only while the log listens (so the check costs nothing at the solver's trial states).
+  void warn(std::string_view message) const {
+    if (WarningLog* log = listening_warning_log()) log->report(name_, message);
+  }
+  template <class... A>
+  void warn(std::string_view message, fmt::format_string<A...> detail, A&&... args) const {
+    if (WarningLog* log = listening_warning_log()) log->report(name_, message, fmt::format(detail, std::forward<A>(args)...));
+  }
 
   RotaryPort rotary_port(const std::string& name, std::optional<double> start_w = std::nullopt);
   // A heat port. Optional ports left unconnected dissipate into an implicit fixed temperature.

@@ -397,9 +397,6 @@ void Model::build_patterns() {
       }
       (void)col;
     }
-    // The probe's random states are not a run: forget what they made the component record (e.g. a loss map
-    // "evaluated outside its grid" at a random temperature).
-    c.clear_warnings();
   }
   for (int col = 0; col < n_cols; ++col) unknowns_[static_cast<std::size_t>(col)].differential = uses_derivative[static_cast<std::size_t>(col)] != 0;
   structural_ = SparsePattern::from_entries(n_rows, n_cols, structural);
@@ -460,7 +457,24 @@ void Model::assemble_impl(bool check) {
   for (const auto& c : components_)
     max_local = std::max(max_local, static_cast<std::size_t>(c->num_slots() * (2 + c->num_rows()) + c->num_rows()));
   scratch_.assign(max_local + 1, 0.0);
+  // The structural probe's random states are not a run (the log does not listen to them; clear it anyway, so a
+  // run starts from an empty log whatever was evaluated before).
+  warning_log_.clear();
   assembled_ = true;
+}
+
+void Model::count_warning_occasion(Occasion kind, const std::string& where, double t, const double* y,
+                                   const double* yp) const {
+  const std::vector<double> zero(yp == nullptr ? unknowns_.size() : 0, 0.0);
+  std::vector<double> F(equations_.size());
+  // Listening only for this evaluation: the reports are those that hold at this state.
+  struct Listen {
+    WarningLog& log;
+    explicit Listen(WarningLog& l) : log(l) { log.listen(true); }
+    ~Listen() { log.listen(false); }
+  } listen(warning_log_);
+  residual(t, y, yp == nullptr ? zero.data() : yp, F.data());
+  warning_log_.count_occasion(kind, where);
 }
 
 std::vector<double> Model::start_values() const {

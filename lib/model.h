@@ -87,13 +87,14 @@ class Model : public System {
   std::string zero_crossing_name(int k) const;
 
   const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
-  // All components' warnings so far (each already names its component).
-  std::vector<std::string> warnings() const {
-    std::vector<std::string> out;
-    for (const auto& c : components_)
-      for (auto& w : c->warnings()) out.push_back(std::move(w));
-    return out;
-  }
+  // What the components reported at the occasions counted so far (lib/warning_log.h). Mutable through a
+  // const model: components report from their const evaluations.
+  WarningLog& warning_log() const { return warning_log_; }
+  // Evaluates every component at the state (t, y, y') with the log listening and counts what they report as
+  // one occasion at `where` (e.g. "t = 12.5 s"). y' may be nullptr (zeros: a steady state; the validity checks
+  // read states, not derivatives).
+  void count_warning_occasion(Occasion kind, const std::string& where, double t, const double* y,
+                              const double* yp = nullptr) const;
   const Component* find_component(const std::string& full_name) const;
 
   // --- used by System/Component during construction ---
@@ -164,6 +165,7 @@ class Model : public System {
   SparsePattern structural_;
   std::vector<int> row_match_;
   mutable std::vector<double> scratch_;
+  mutable WarningLog warning_log_;
 };
 
 template <class T, class... Args>

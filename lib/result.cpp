@@ -9,7 +9,7 @@
 
 namespace edrive {
 
-Result::Result(const Model& model) {
+Result::Result(const Model& model) : model_(&model) {
   for (const auto& u : model.unknowns()) {
     names_.push_back(u.name);
     units_.push_back(u.unit);
@@ -24,6 +24,7 @@ void Result::reserve(std::size_t samples) {
 void Result::append(double t, const double* y) {
   times_.push_back(t);
   data_.insert(data_.end(), y, y + names_.size());
+  if (model_ != nullptr) model_->count_warning_occasion(Occasion::OutputTime, fmt::format("t = {:g} s", t), t, y);
 }
 
 int Result::column_index(const std::string& name) const {

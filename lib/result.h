@@ -29,10 +29,13 @@ struct EventRecord {
 class Result {
  public:
   Result() = default;
+  // A run's result: append() also counts each output time as an occasion of the model's warning log.
   explicit Result(const Model& model);
   // Room for `samples` rows (avoids regrowing the store during a run).
   void reserve(std::size_t samples);
 
+  // Records the state y at output time t and counts the warnings that hold there (Model::count_warning_occasion):
+  // a transient run's warnings are counted per output time, at the recorded state (not at the steps between).
   void append(double t, const double* y);
   std::size_t num_samples() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
@@ -51,6 +54,7 @@ class Result {
   std::vector<EventRecord> events;
 
  private:
+  const Model* model_ = nullptr;
   std::vector<std::string> names_, units_;
   std::vector<double> times_;
   std::vector<double> data_;  // row-major: sample x column

@@ -125,11 +125,14 @@ SteadyStateResult SteadyStateSolver::solve(double t, const std::vector<double>& 
   TransientSolver transient(model_, TransientOptions{});
   std::vector<double> yp0(static_cast<std::size_t>(n), 0.0);
   Result r;
+  // The settling transient is a means to the steady state, not a run: its output times are no occasions.
+  const WarningLog warnings_before = model_.warning_log();
   try {
     r = transient.simulate(t, {t + options_.fallback_duration_s}, guess, yp0);
   } catch (const Error& e) {
     throw SolverError(fmt::format("steady state of model '{}' failed: {}; the transient fallback failed too: {}", model_.name(), why, e.what()));
   }
+  model_.warning_log() = warnings_before;
   const auto last = r.num_samples() - 1;
   for (int i = 0; i < n; ++i) res.y[static_cast<std::size_t>(i)] = r.value(last, i);
   std::string why2;

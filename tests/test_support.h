@@ -28,6 +28,25 @@ inline double at(const Result& r, const std::string& name, double t) {
   return r.value(sample_at(r, t), r.column_index(name));
 }
 
+// One component evaluated at its local slot values `y` as one occasion of its model's warning log (the
+// framework does it for the whole model in Model::count_warning_occasion).
+inline void count_local_occasion(const Component& c, const Model& m, const std::vector<double>& y, const std::string& where) {
+  std::vector<double> yp(y.size()), r(static_cast<std::size_t>(c.num_rows()));
+  std::vector<int> modes(c.modes().size());
+  for (std::size_t k = 0; k < modes.size(); ++k) modes[k] = c.modes()[k].initial;
+  m.warning_log().listen(true);
+  c.local_residual(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), modes.data(), r.data());
+  m.warning_log().listen(false);
+  m.warning_log().count_occasion(Occasion::OperatingPoint, where);
+}
+
+// The entry of `log` whose message contains `fragment`; nullptr if none.
+inline const WarningEntry* find_warning(const WarningLog& log, const std::string& fragment) {
+  for (const auto& e : log.entries())
+    if (e.message.find(fragment) != std::string::npos) return &e;
+  return nullptr;
+}
+
 // Expects `f` to throw E with every fragment in its message.
 template <class E>
 void expect_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {

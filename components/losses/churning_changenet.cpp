@@ -102,15 +102,9 @@ ChurningChangenet::VelexBranch ChurningChangenet::declare_velex(const std::strin
   return k;
 }
 
-void ChurningChangenet::warn_once(unsigned bit, const std::string& message) const {
-  if ((warned_ & (1u << bit)) != 0) return;
-  warned_ |= 1u << bit;
-  warnings_.push_back(message);
-}
-
 void ChurningChangenet::check_validity(const Numbers& n) const {
+  if (listening_warning_log() == nullptr) return;  // a trial state of the solver: nobody to tell
   struct Check {
-    unsigned bit;
     const char* what;
     const char* symbol;
     double value, lo, hi;
@@ -119,28 +113,27 @@ void ChurningChangenet::check_validity(const Numbers& n) const {
   if (form_ == ChangenetForm::AmesimSideTeeth) {
     // Printed ranges of physics.md 6.2; the side ranges printed as b/h_t0 and h_t/h_t0 are read as b/R_t, h_e/R_t.
     const Check checks[] = {
-        {0, "gear-side Reynolds number", "Re", n.Re, 10.0, 36000.0, true},
-        {1, "gear-side Froude number", "Fr", n.Fr, 1.6, 1400.0, true},
-        {2, "immersed volume ratio", "V_p/V_0", n.Vp_V0, 0.01, 0.25, false},
-        {3, "face width ratio", "b/R_t", n.b_Rt, 0.006, 1.0, false},
-        {4, "immersion ratio", "h_e/R_t", n.he_Rt, 0.025, 1.0, false},
-        {5, "teeth Reynolds number", "Re_A", n.Re_A, 7.0, 2110.0, true},
-        {6, "teeth Froude number", "Fr_A", n.Fr_A, 22.0, 3112.0, true},
-        {7, "teeth width ratio", "b/h_t0", n.b_ht0, 0.45, 1.8, false},
-        {8, "tooth height ratio", "h_t/h_t0", n.ht_ht0, 1.0, 1.6, false},
+        {"gear-side Reynolds number", "Re", n.Re, 10.0, 36000.0, true},
+        {"gear-side Froude number", "Fr", n.Fr, 1.6, 1400.0, true},
+        {"immersed volume ratio", "V_p/V_0", n.Vp_V0, 0.01, 0.25, false},
+        {"face width ratio", "b/R_t", n.b_Rt, 0.006, 1.0, false},
+        {"immersion ratio", "h_e/R_t", n.he_Rt, 0.025, 1.0, false},
+        {"teeth Reynolds number", "Re_A", n.Re_A, 7.0, 2110.0, true},
+        {"teeth Froude number", "Fr_A", n.Fr_A, 22.0, 3112.0, true},
+        {"teeth width ratio", "b/h_t0", n.b_ht0, 0.45, 1.8, false},
+        {"tooth height ratio", "h_t/h_t0", n.ht_ht0, 1.0, 1.6, false},
     };
     for (const Check& c : checks) {
       if (c.speed_dependent && std::abs(n.w) < check_speed_) continue;
       if (c.value > c.lo && c.value < c.hi) continue;
-      warn_once(c.bit, fmt::format("{}: {} {} = {:.6g} is outside the validity range {} < {} < {} of the paddling "
-                                   "correlation (physics.md 6.2); the correlation is extrapolated",
-                                   name(), c.what, c.symbol, c.value, c.lo, c.symbol, c.hi));
+      warn(fmt::format("{} {} outside the validity range {} < {} < {} of the paddling correlation (physics.md 6.2); "
+                       "the correlation is extrapolated", c.what, c.symbol, c.lo, c.symbol, c.hi),
+           "{} = {:.6g}", c.symbol, c.value);
     }
   }
   if (n.h_geo < n.h_min) {
-    warn_once(9, fmt::format("{}: immersion depth h_e = {:.6g} m is below h_min = {:.6g} m (gear not immersed); "
-                             "the depth is floored at h_min",
-                             name(), n.h_geo, n.h_min));
+    warn("immersion depth below h_min (gear not immersed); the depth is floored at h_min", "h_e = {:.6g} m, h_min = {:.6g} m",
+         n.h_geo, n.h_min);
   }
 }
 

@@ -24,8 +24,8 @@
 //    T(w_f) tanh(w / w_eps), odd in w. The whole loss T w leaves through the heat port.
 //  - oil properties at the heat-port temperature, floored smoothly at T_min (keeps the viscosity law defined
 //    for any state the solver may probe).
-// Validity: outside a correlation's printed range the model still computes; the first violation of each range
-// is recorded once (validity_warnings()), from double evaluations only.
+// Validity: outside a correlation's printed range the model still computes and warns (Component::warn, from
+// double evaluations only): the model's warning log counts the operating points / output times it holds at.
 #pragma once
 
 #include <string>
@@ -84,19 +84,6 @@ class ChurningChangenet final : public Element<ChurningChangenet> {
   RotaryPort flange;  // the immersed gear's shaft
   ThermalPort heat_port;
 
-  // Validity-range violations seen so far (each range once), "<component>: <number> = <value> outside ...".
-  // The framework has no warning channel yet: the caller should route these to the user.
-  std::vector<std::string> validity_warnings() const { return warnings_; }
-  std::vector<std::string> warnings() const override { return warnings_; }
-  void clear_warnings() const override {
-    warnings_.clear();
-    warned_ = 0;
-  }
-  void reset_validity_warnings() {
-    warnings_.clear();
-    warned_ = 0;
-  }
-
   template <class S>
   void residual(const LocalView<S>& v, LocalResidual<S>& r) const {
     using namespace smath;
@@ -137,7 +124,6 @@ class ChurningChangenet final : public Element<ChurningChangenet> {
   TeethBranch declare_teeth(const std::string& name, double K, double a, double c, double d, double e);
   VelexBranch declare_velex(const std::string& name, double K, double a, double b, double c, double d, double e);
   void check_validity(const Numbers& n) const;
-  void warn_once(unsigned bit, const std::string& message) const;
 
   // Blend weight of the upper branch: 0 below N_c e^-delta, 1 above N_c e^+delta (C2 in between).
   template <class S>
@@ -242,9 +228,6 @@ class ChurningChangenet final : public Element<ChurningChangenet> {
   // 6.3
   VelexBranch velex_lo_, velex_hi_;
   ParamRef Re_c_lo_, Re_c_hi_;
-
-  mutable std::vector<std::string> warnings_;
-  mutable unsigned warned_ = 0;
 };
 
 }  // namespace edrive

@@ -41,12 +41,9 @@ ChurningIsoTr14179::ChurningIsoTr14179(const ComponentContext& ctx, const Churni
 std::string ChurningIsoTr14179::type_name() const { return "ChurningIsoTr14179"; }
 
 void ChurningIsoTr14179::check_validity(double h_geo, double h_min) const {
-  if (h_geo < h_min && (warned_ & 1u) == 0) {
-    warned_ |= 1u;
-    warnings_.push_back(fmt::format("{}: immersion depth h_e = {:.6g} m is below h_min = {:.6g} m (gear not immersed); "
-                                    "the depth is floored at h_min",
-                                    name(), h_geo, h_min));
-  }
+  if (h_geo < h_min)
+    warn("immersion depth below h_min (gear not immersed); the depth is floored at h_min", "h_e = {:.6g} m, h_min = {:.6g} m",
+         h_geo, h_min);
 }
 
 }  // namespace edrive

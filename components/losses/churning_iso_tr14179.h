@@ -17,7 +17,7 @@
 // v_t = w tanh(w/w_eps) r_p is the pitch-line speed (even and smooth in w, exact at speed).
 // The law as printed does not depend on the oil (no viscosity, no density), hence no lubricant parameters and
 // no temperature dependence; the heat port only receives the heat.
-// Validity: physics.md 6.1 gives no range; only a non-immersed gear is reported (validity_warnings()).
+// Validity: physics.md 6.1 gives no range; only a non-immersed gear is reported (Component::warn).
 #pragma once
 
 #include <string>
@@ -53,18 +53,6 @@ class ChurningIsoTr14179 final : public Element<ChurningIsoTr14179> {
   RotaryPort flange;
   ThermalPort heat_port;
 
-  // Messages recorded so far (each kind once). The framework has no warning channel yet: route them to the user.
-  std::vector<std::string> validity_warnings() const { return warnings_; }
-  std::vector<std::string> warnings() const override { return warnings_; }
-  void clear_warnings() const override {
-    warnings_.clear();
-    warned_ = 0;
-  }
-  void reset_validity_warnings() {
-    warnings_.clear();
-    warned_ = 0;
-  }
-
   template <class S>
   void residual(const LocalView<S>& v, LocalResidual<S>& r) const {
     using namespace smath;
@@ -94,9 +82,6 @@ class ChurningIsoTr14179 final : public Element<ChurningIsoTr14179> {
   ParamRef loss_scale_;  // calibration factor on the churning torque (1 = ISO/TR 14179-2 as printed)
   ParamRef k1_, ke_, k2_, c1_h_, c1_b_, c1_exp_, h_e0_, b0_, c2_div_, c2_0_, v_t0_;
   ImmersionParams imm_;
-
-  mutable std::vector<std::string> warnings_;
-  mutable unsigned warned_ = 0;
 };
 
 }  // namespace edrive

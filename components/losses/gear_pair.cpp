@@ -1,5 +1,7 @@
 #include "components/losses/gear_pair.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "lib/error.h"
@@ -106,6 +108,28 @@ gear::HelicalGearPairGeometry<double> GearPair::geometry() const {
   spec.d_a2_mm = param(d_a2_);
   spec.a_mm = param(a_);
   return gear::helical_gear_geometry(gear::to_si(spec));
+}
+
+void GearPair::check_validity(const LocalView<double>& v, const gear::HelicalGearPairGeometry<double>& g, double w_a) const {
+  if (listening_warning_log() == nullptr) return;  // a trial state of the solver
+  const double T = v(heat_port), T_min = v(T_min_), T_max = v(T_max_);
+  if (T < T_min || T > T_max)
+    warn(fmt::format("oil temperature outside [{:.0f}, {:.0f}] degC: the loss laws use the oil at the clamped temperature",
+                     T_min - 273.15, T_max - 273.15),
+         "T = {:.1f} degC", T - 273.15);
+  if (method_ != MeshLossMethod::Niemann) return;
+  // physics.md 4.2(a): Ohlendorf's H_V holds for 1 <= eps_alpha < 2, eps_1 <= 1, eps_2 <= 1 (a geometry property).
+  if (hv_form_ == gear::GearLossFactorForm::Ohlendorf && !(g.eps_alpha >= 1.0 && g.eps_alpha < 2.0 && g.eps_1 <= 1.0 && g.eps_2 <= 1.0))
+    warn("Ohlendorf gear loss factor H_V used outside 1 <= eps_alpha < 2, eps_1 <= 1, eps_2 <= 1 (physics.md 4.2); "
+         "the rigid-sharing form holds for any contact ratio",
+         "eps_alpha = {:.4g}, eps_1 = {:.4g}, eps_2 = {:.4g}", g.eps_alpha, g.eps_1, g.eps_2);
+  // physics.md 4.3: mu_mZ diverges as v_SigmaC -> 0 and is floored at v_min (0.5 m/s). Not at standstill (|w_a| < 1
+  // rad/s), where the regularised loss vanishes anyway.
+  const double v_Sigma = 2.0 * std::abs(w_a) * g.rho_1C, v_min = niemann_coefficients(v).v_min_m_s;
+  if (std::abs(w_a) >= 1.0 && v_Sigma < v_min)
+    warn(fmt::format("sum velocity v_SigmaC below {:g} m/s, where the Niemann friction coefficient diverges "
+                     "(physics.md 4.3); v_SigmaC is floored there", v_min),
+         "v_SigmaC = {:.3g} m/s", v_Sigma);
 }
 
 }  // namespace edrive

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 
 #include "components/losses/helical_gear_geometry.h"
 #include "components/losses/mesh_loss_niemann.h"
@@ -118,6 +119,7 @@ class GearPair final : public Element<GearPair> {
     r.output(F_t2, Ft2);
     r.output(F_r2, Ft2 * tanh(Ft2 / F_eps) * tan_alpha_wt);
     r.output(F_a2, -h1_ * Ft2 * tan_beta_w);
+    if constexpr (std::is_same_v<S, double>) check_validity(v, g, w_a);
   }
 
   // Loss torque magnitude referred to the pinion [N m] for a driving torque T_drive (referred to the pinion), a
@@ -196,6 +198,9 @@ class GearPair final : public Element<GearPair> {
   }
 
  private:
+  // Warnings where the stated validity of a law does not hold (double evaluations only; gear_pair.cpp).
+  void check_validity(const LocalView<double>& v, const gear::HelicalGearPairGeometry<double>& g, double w_a) const;
+
   ParamRef loss_scale_;
   ParamRef fx_mu_scale_, fx_mu_visc_, fx_mu_speed_, fx_film_, fx_nu_ref_, fx_w_ref_, fx_c_film_;  // diagnosis effects
   template <class S>

@@ -28,7 +28,6 @@ LossMapGearbox::LossMapGearbox(const ComponentContext& ctx, double ratio, Table3
 std::string LossMapGearbox::type_name() const { return "LossMapGearbox"; }
 
 void LossMapGearbox::note_range(double T, double w, double tq) const {
-  if (!first_excursion_.empty()) return;
   const auto& ax = table_->axes();
   // Beyond 10 % of an axis' span (Newton iterates may step a little outside; the edge value is then fine).
   auto outside = [](const std::vector<double>& a, double x) {
@@ -37,13 +36,8 @@ void LossMapGearbox::note_range(double T, double w, double tq) const {
   };
   // Below the lowest speed the loss torque is held (the tanh takes it to zero at standstill): not an excursion.
   if (outside(ax[0], T) || w > ax[1].back() + 0.1 * (ax[1].back() - ax[1].front()) || outside(ax[2], tq))
-    first_excursion_ = fmt::format("{}: loss map evaluated outside its grid (first at T = {:.1f} degC, n_out = {:.0f} rpm, "
-                                   "T_out = {:.0f} N m); edge values held", name(), T - 273.15, w * 30.0 / M_PI, tq);
-}
-
-std::vector<std::string> LossMapGearbox::warnings() const {
-  if (first_excursion_.empty()) return {};
-  return {first_excursion_};
+    warn("loss map evaluated outside its grid; edge values held", "T = {:.1f} degC, n_out = {:.0f} rpm, T_out = {:.0f} N m",
+         T - 273.15, w * 30.0 / M_PI, tq);
 }
 
 }  // namespace edrive

@@ -10,8 +10,8 @@
 //   flange_a (input):  tau_a = (T_L - tau_b) / u
 //   heat port:         -T_L w_out = -(tau_a w_a + tau_b w_b)   (exactly the mechanical power absorbed)
 // |w| and sgn(w) are smooth (sqrt(w^2 + w_eps^2), tanh(w / w_eps)); the table holds its edge values outside
-// its grid (the caller's table must span the operating range; a warning names the first excursion beyond
-// 10 % of an axis' span).
+// its grid (the caller's table must span the operating range; a warning (Component::warn) reports an excursion
+// beyond 10 % of an axis' span).
 #pragma once
 
 #include <memory>
@@ -29,8 +29,6 @@ class LossMapGearbox final : public Element<LossMapGearbox> {
   // referred to the output [N m] (= loss power / output speed).
   LossMapGearbox(const ComponentContext& ctx, double ratio, Table3D table, double w_eps_rad_s = 0.1);
   std::string type_name() const override;
-  std::vector<std::string> warnings() const override;
-  void clear_warnings() const override { first_excursion_.clear(); }
 
   double ratio() const { return u_; }
   const Table3D& table() const { return *table_; }
@@ -61,7 +59,6 @@ class LossMapGearbox final : public Element<LossMapGearbox> {
   double u_;
   std::shared_ptr<const Table3D> table_;
   ParamRef loss_scale_, w_eps_;
-  mutable std::string first_excursion_;
 };
 
 }  // namespace edrive

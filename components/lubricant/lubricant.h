@@ -9,9 +9,15 @@
 //  - dynamic viscosity eta [Pa s] = rho [kg/m3] * nu [mm2/s] * 1e-6
 //  - pressure-viscosity coefficient alpha_p [1/Pa] (Barus), constant (physics.md 2.3)
 // For a grease the viscosities are those of its base oil (Schaeffler HR1: M0 uses the base-oil viscosity).
+//
+// Validity (physics.md 2.1 [R]): the two-point fit is "best between and moderately around the two reference
+// temperatures (say -10...150 degC)", i.e. the 40 and 100 degC measurements extrapolated by 50 K either side;
+// the simplified ASTM D341 form holds for nu >= about 2 mm2/s. Outside either, every double evaluation warns
+// (source "lubricant <name>", one warning for all components that use the same oil).
 #pragma once
 
 #include <string>
+#include <type_traits>
 
 #include "lib/component.h"
 #include "lib/scalar_math.h"
@@ -33,12 +39,22 @@ struct LubricantSpec {
 struct LubricantParams {
   ParamRef nu40, nu100, rho15, a_rho, c, alpha_p;
   bool grease = false;
+  const Component* owner = nullptr;  // the component that evaluates it (its model's warning log)
+  std::string source;                // "lubricant <name>": who the warnings come from
 };
 
 // Declares the lubricant's parameters in `c` under "<prefix>." (call from the component's constructor).
 LubricantParams declare_lubricant(Component& c, const std::string& prefix, const LubricantSpec& spec);
 
 namespace lubricant {
+
+// Range of the viscosity fit (physics.md 2.1): the measurement temperatures 40 / 100 degC with 50 K of
+// extrapolation either side ("say -10...150 degC"), and the lower viscosity limit of the simplified ASTM D341.
+inline constexpr double kFitMinK = 263.15, kFitMaxK = 423.15;
+inline constexpr double kMinViscosity_mm2_s = 2.0;
+
+// Warns (as p.source, into p.owner's model log) when T_K or nu is outside the range above.
+void check_range(const LubricantParams& p, double T_K, double nu_mm2_s);
 
 // Kinematic viscosity [mm2/s] at T_K by the two-point Ubbelohde-Walther fit through (40 degC, nu40) and
 // (100 degC, nu100).
@@ -86,6 +102,7 @@ LubricantState<S> lubricant_at(const LocalView<S>& v, const LubricantParams& p, 
   s.rho_kg_m3 = lubricant::density_kg_m3(T_K, S(v(p.rho15)), S(v(p.a_rho)));
   s.eta_Pa_s = s.rho_kg_m3 * s.nu_m2_s;
   s.alpha_p_per_Pa = v(p.alpha_p);
+  if constexpr (std::is_same_v<S, double>) lubricant::check_range(p, T_K, s.nu_mm2_s);
   return s;
 }
 

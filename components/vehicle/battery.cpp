@@ -19,12 +19,6 @@ Battery::Battery(const ComponentContext& ctx, const BatterySpec& spec) : Element
 
 std::string Battery::type_name() const { return "Battery"; }
 
-std::vector<std::string> Battery::warnings() const {
-  if (!overload_) return {};
-  return {fmt::format("{}: power demand beyond the battery's maximum U0^2 / (4 R_i); current held at U0 / (2 R_i)",
-                      name())};
-}
-
 }  // namespace edrive
 
 EDRIVE_REGISTER_COMPONENT(Battery, [](edrive::System& s) -> edrive::Component& {

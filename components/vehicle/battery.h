@@ -4,8 +4,10 @@
 //                                                                      I = P / U0 for R_i = 0)
 //   U = U0 - R_i I,   P_loss = R_i I^2,   dE/dt = U0 I  (E: energy drawn from the cells [J], < 0 when charged)
 // Beyond the maximum power U0^2 / (4 R_i) the discriminant is held at 0 (I = U0 / (2 R_i)): the battery
-// cannot deliver more; warnings() reports it. See docs/components/vehicle.md.
+// cannot deliver more, and warns (Component::warn). See docs/components/vehicle.md.
 #pragma once
+
+#include <type_traits>
 
 #include "lib/component.h"
 #include "lib/scalar_math.h"
@@ -35,8 +37,10 @@ class Battery final : public Element<Battery> {
     const S& U0 = v(U0_);
     S disc = U0 * U0 - 4.0 * v(R_i_) * v(P_el);
     if (disc < 0.0) {
+      if constexpr (std::is_same_v<S, double>)
+        warn("power demand beyond the battery's maximum U0^2 / (4 R_i); current held at U0 / (2 R_i)", "P_el = {:.0f} W",
+             v(P_el));
       disc = S(0.0);
-      overload_ = true;
     }
     const S i = 2.0 * v(P_el) / (U0 + sqrt(disc));
     r.output(I, i);
@@ -45,11 +49,8 @@ class Battery final : public Element<Battery> {
     r[E] = v.der(E) - U0 * v(I);
   }
 
-  std::vector<std::string> warnings() const override;
-
  private:
   ParamRef U0_, R_i_;
-  mutable bool overload_ = false;  // diagnostics only
 };
 
 }  // namespace edrive

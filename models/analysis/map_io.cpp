@@ -120,7 +120,7 @@ nlohmann::json calibration_json(const CalibrationResult& r) {
     for (std::size_t k = 0; k < r.classes.size(); ++k) corr[r.classes[i]][r.classes[k]] = r.correlation[i][k];
   }
   return {{"factors", f}, {"standard_errors", se}, {"correlation", corr}, {"mape_before_pct", r.mape_before_pct},
-          {"mape_after_pct", r.mape_after_pct}, {"warnings", r.warnings}, {"iterations", r.iterations}};
+          {"mape_after_pct", r.mape_after_pct}, {"calibration_warnings", r.warnings}, {"iterations", r.iterations}};
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {

@@ -2,6 +2,7 @@
 #include "models/cli/cli_common.h"
 #include "models/cli/cycle_command.h"
 #include "models/cli/thermal_command.h"
+#include "models/cli/warning_report.h"
 
 #include <chrono>
 #include <filesystem>
@@ -51,10 +52,6 @@ std::unique_ptr<gearbox::GearboxBench> make_bench(const CommonOptions& o) {
   return bench;
 }
 
-void report_warnings(gearbox::GearboxBench& bench, std::ostream& os) {
-  for (const auto& w : bench.model().warnings()) os << "warning: " << w << "\n";
-}
-
 void report_plots(const analysis::PlotResult& p, std::ostream& os) {
   if (!p.ok) os << "  plots: " << p.message << "\n";
 }
@@ -67,7 +64,7 @@ struct MapOptions {
   std::string out = "map.csv";
 };
 
-int run_map(const MapOptions& o, std::ostream& os) {
+int run_map(const MapOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   auto bench = make_bench(o.common);
   analysis::MapGrid grid;
   grid.temperatures_C = o.temps;
@@ -87,7 +84,6 @@ int run_map(const MapOptions& o, std::ostream& os) {
     analysis::print_loss_shares(points, os);
   }
   analysis::write_map_csv(points, o.out);
-  report_warnings(*bench, os);
   os << fmt::format("\nmap: {} operating points in {:.3f} s ({:.2f} ms per point){}; CSV: {}\n", points.size(), wall,
                     1e3 * wall / static_cast<double>(std::max<std::size_t>(1, points.size())),
                     fallbacks ? fmt::format(", {} needed the transient fallback", fallbacks) : "", o.out);
@@ -99,9 +95,11 @@ int run_map(const MapOptions& o, std::ostream& os) {
   }
   if (!o.common.json.empty()) {
     nlohmann::json j{{"points", points.size()}, {"wall_s", wall}, {"ms_per_point", 1e3 * wall / std::max<std::size_t>(1, points.size())},
-                     {"transient_fallbacks", fallbacks}, {"model", o.common.model}, {"csv", o.out}};
+                     {"transient_fallbacks", fallbacks}, {"model", o.common.model}, {"csv", o.out},
+                     {"warnings", warnings_json(bench->model().warning_log())}};
     analysis::write_json(j, o.common.json);
   }
+  finish_warnings(bench->model().warning_log(), outer, os);
   return 0;
 }
 
@@ -128,16 +126,20 @@ void print_comparison(const analysis::Comparison& c, std::ostream& os) {
   os << "\n";
 }
 
-int run_compare(const CompareOptions& o, std::ostream& os) {
+int run_compare(const CompareOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   const analysis::MeasuredMap m = analysis::read_measured_map(o.measured);
   auto bench = make_bench(o.common);
   const analysis::Comparison c = run_comparison(*bench, m);
   if (!o.common.quiet) print_comparison(c, os);
-  report_warnings(*bench, os);
   analysis::write_comparison_csv(c, o.out);
   os << "comparison CSV: " << o.out << "\n";
   if (!o.common.plots.empty()) report_plots(analysis::plot_deviation_maps(c, o.common.plots, "compare"), os);
-  if (!o.common.json.empty()) analysis::write_json(analysis::comparison_json(c), o.common.json);
+  if (!o.common.json.empty()) {
+    nlohmann::json j = analysis::comparison_json(c);
+    j["warnings"] = warnings_json(bench->model().warning_log());
+    analysis::write_json(j, o.common.json);
+  }
+  finish_warnings(bench->model().warning_log(), outer, os);
   return 0;
 }
 
@@ -149,7 +151,7 @@ struct CalibrateOptions {
   std::string factors_out = "factors.json";
 };
 
-int run_calibrate(const CalibrateOptions& o, std::ostream& os) {
+int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   const analysis::MeasuredMap m = analysis::read_measured_map(o.measured);
   auto bench = make_bench(o.common);
   analysis::CalibrationOptions co;
@@ -169,7 +171,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os) {
     for (std::size_t k = 0; k < r.classes.size(); ++k) os << fmt::format("{:>10.3f}", r.correlation[i][k]);
     os << "\n";
   }
-  for (const auto& w : r.warnings) os << "warning: " << w << "\n";
+  for (const auto& w : r.warnings) os << "calibration warning: " << w << "\n";
   os << fmt::format("MAPE before {:.1f} %, after {:.1f} % (in sample)\n", r.mape_before_pct, r.mape_after_pct);
   nlohmann::json j = analysis::calibration_json(r);
   j["wall_s"] = wall;
@@ -189,7 +191,11 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os) {
     report_plots(analysis::plot_deviation_maps(r.before, o.common.plots, "calibrate_before"), os);
     analysis::plot_deviation_maps(r.after, o.common.plots, "calibrate_after");
   }
-  if (!o.common.json.empty()) analysis::write_json(j, o.common.json);
+  if (!o.common.json.empty()) {
+    j["warnings"] = warnings_json(bench->model().warning_log());
+    analysis::write_json(j, o.common.json);
+  }
+  finish_warnings(bench->model().warning_log(), outer, os);
   return 0;
 }
 
@@ -202,8 +208,9 @@ int run_demo(const std::string& dir, std::ostream& os) {
   mo.common.json = dir + "/map.json";
   mo.common.quiet = false;
   mo.out = dir + "/map.csv";
+  WarningLog warnings;  // of all five runs, shown once at the end
   std::ostringstream map_log;
-  run_map(mo, map_log);
+  run_map(mo, map_log, &warnings);
   os << map_log.str();
 
   os << "\n-- comparison with the measured 40 degC map (" << default_measured() << ")\n";
@@ -211,21 +218,21 @@ int run_demo(const std::string& dir, std::ostream& os) {
   co.common.plots = dir + "/plots";
   co.common.json = dir + "/compare.json";
   co.out = dir + "/compare.csv";
-  run_compare(co, os);
+  run_compare(co, os, &warnings);
 
   os << "\n-- calibration of the loss-class factors on the same measurement\n";
   CalibrateOptions ca;
   ca.common.plots = dir + "/plots";
   ca.common.json = dir + "/calibrate.json";
   ca.factors_out = dir + "/factors.json";
-  run_calibrate(ca, os);
+  run_calibrate(ca, os, &warnings);
   os << "\n-- thermal bench run: the bundled 3400 s warm-up programme (docs/thermal.md)\n";
   ThermalCommandOptions th;
   th.model = default_model();
   th.out = dir + "/thermal_traces.csv";
   th.json = dir + "/thermal.json";
   th.plots = dir + "/plots";
-  run_thermal(th, os);
+  run_thermal(th, os, &warnings);
   os << "\n-- the full vehicle: the eRAD2450 SUV on the WLTC class 3b (docs/vehicle.md)\n";
   CycleCommandOptions cy;
   cy.model = default_model();
@@ -234,7 +241,9 @@ int run_demo(const std::string& dir, std::ostream& os) {
   cy.classification = dir + "/wltc_classification.csv";
   cy.json = dir + "/wltc.json";
   cy.plots = dir + "/plots";
-  run_cycle(cy, os);
+  run_cycle(cy, os, &warnings);
+  if (!warnings.entries().empty()) os << "\n-- warnings of the five runs\n";
+  print_warnings(warnings, os);
   os << "\nFiles: " << dir << "/map.csv (loss map with breakdown), compare.csv, calibrate.json, factors.json, thermal_traces.csv,\n"
         "thermal.json, wltc_traces.csv, wltc_classification.csv, wltc.json, plots/*.png|svg\n";
   os << "Constant factors fitted and judged on the same 34 points say little about physics. Which physical effect is\n"

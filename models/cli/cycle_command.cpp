@@ -1,4 +1,5 @@
 #include "models/cli/cycle_command.h"
+#include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
 
 #include <algorithm>
@@ -248,7 +249,7 @@ erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
 
 }  // namespace
 
-int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
+int run_cycle(const CycleCommandOptions& o, std::ostream& os, WarningLog* outer) {
   const std::string model_path = o.model.empty() ? default_model() : o.model;
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(model_path);
   const vehicle::DriveCycle cycle = vehicle::load_drive_cycle(o.cycle, models_dir());
@@ -257,7 +258,6 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
   const erad2450::CycleResult r = car.simulate();
 
   print_report(os, r, cycle, o);
-  for (const auto& w : car.model().warnings()) os << "warning: " << w << "\n";
 
   if (!o.out.empty()) {
     write_traces(r, o.out);
@@ -276,9 +276,11 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os) {
        << "\n";
   }
   if (!o.json.empty()) {
-    const nlohmann::json j = summary_json(r, cycle);
+    nlohmann::json j = summary_json(r, cycle);
+    j["warnings"] = warnings_json(car.model().warning_log());
     analysis::write_json(j, o.json);
   }
+  finish_warnings(car.model().warning_log(), outer, os);
   return 0;
 }
 

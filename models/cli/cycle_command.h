@@ -11,6 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace edrive {
+class WarningLog;
+}
+
 namespace edrive::cli {
 
 struct CycleCommandOptions {
@@ -32,7 +36,7 @@ struct CycleCommandOptions {
   bool quiet = false;                // only the one-line summary
 };
 
-int run_cycle(const CycleCommandOptions& o, std::ostream& os);
+int run_cycle(const CycleCommandOptions& o, std::ostream& os, WarningLog* outer = nullptr);
 
 std::function<int()> add_cycle_command(CLI::App& app);
 

@@ -1,4 +1,5 @@
 #include "models/cli/thermal_command.h"
+#include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
 
 #include <filesystem>
@@ -50,7 +51,8 @@ void write_traces(const thermal::ThermalRunResult& r, const thermal::BenchRun& r
 }
 }  // namespace
 
-int run_thermal(const ThermalCommandOptions& o, std::ostream& os) {
+int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* outer) {
+  WarningLog warnings;  // the loss-table bench's (if any) and the thermal run's
   const std::string model_path = o.model.empty() ? default_model() : o.model;
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(model_path);
   const thermal::BenchRun run = o.run.empty() ? thermal::bench_programme() : thermal::read_bench_run(o.run);
@@ -63,7 +65,9 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os) {
     Table3D table = [&] {
       if (!o.loss_table.empty()) return thermal::read_loss_table(o.loss_table);
       gearbox::GearboxBench map_bench(spec);
-      return thermal::generate_loss_table(map_bench, thermal::default_loss_table_grid());
+      Table3D generated = thermal::generate_loss_table(map_bench, thermal::default_loss_table_grid());
+      warnings.merge(map_bench.model().warning_log());
+      return generated;
     }();
     const double ratio = spec.overall_ratio();
     gearbox_text = fmt::format("map-based gearbox ({})", o.loss_table.empty() ? "loss table generated from the model" : o.loss_table);
@@ -97,7 +101,7 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os) {
     os << fmt::format("  oil temperature, simulated - measured: mean {:+.2f} degC, std. dev. {:.2f} degC, max |dev| {:.2f} degC\n"
                       "  (reference study: mean -1..0 degC, std. dev. up to 2.5 degC)\n",
                       r.mean_dev_C, r.std_dev_C, r.max_abs_dev_C);
-  for (const auto& w : bench->model().warnings()) os << "warning: " << w << "\n";
+  warnings.merge(bench->model().warning_log());
 
   if (!o.out.empty()) {
     write_traces(r, run, o.out, false);
@@ -140,8 +144,10 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os) {
     j["wall_s"] = r.wall_s;
     j["steps"] = r.stats.steps;
     j["unknowns"] = bench->model().size();
+    j["warnings"] = warnings_json(warnings);
     analysis::write_json(j, o.json);
   }
+  finish_warnings(warnings, outer, os);
   return 0;
 }
 

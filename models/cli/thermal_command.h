@@ -9,6 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace edrive {
+class WarningLog;
+}
+
 namespace edrive::cli {
 
 struct ThermalCommandOptions {
@@ -25,7 +29,7 @@ struct ThermalCommandOptions {
 };
 
 // Runs one thermal bench simulation and reports it (used by the CLI and the demo).
-int run_thermal(const ThermalCommandOptions& o, std::ostream& os);
+int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* outer = nullptr);
 
 std::function<int()> add_thermal_commands(CLI::App& app);
 

@@ -15,6 +15,7 @@
 #include "components/losses/sump_geometry.h"
 #include "components/lubricant/lubricant.h"
 #include "components/lubricant/lubricant_presets.h"
+#include "tests/test_support.h"
 #include "components/rotary/speed_source.h"
 #include "components/signal/constant.h"
 #include "components/thermal/fixed_temperature.h"
@@ -189,40 +190,62 @@ TEST(SumpGeometry, DerivedDepthGivesTheSameLossAsTheGivenDepth) {
   EXPECT_NEAR(evaluate(c, m, kW, kT40).tau, evaluate(d, m, kW, kT40).tau, 1e-12);
 }
 
-TEST(ChurningChangenet, ValidityWarningFiresOncePerRange) {
+// One operating point of `c` at (w, T) counted in its model's warning log.
+void count_at(const Component& c, const Model& m, double w, double T, const std::string& where) {
+  std::vector<double> y(static_cast<std::size_t>(c.num_slots()));
+  y[static_cast<std::size_t>(c.find_port("flange")->slot)] = w;
+  y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = T;
+  test::count_local_occasion(c, m, y, where);
+}
+
+TEST(ChurningChangenet, ValidityWarningsAreCountedPerOperatingPoint) {
   Model m("bench");
   auto& c = m.add<ChurningChangenet>("churn");
+  const WarningLog& log = m.warning_log();
   // At 8000 rpm input, 40 degC (physics.md 6.2): Re = 37992 > 36000 and Re_A = 2268 > 2110; the geometric
-  // ratio b/h_t0 = 48/6.12 = 7.84 is outside the printed 0.45..1.8 as well. Three messages, each once.
-  for (int i = 0; i < 5; ++i) evaluate(c, m, kW, kT40);
-  evaluate(c, m, kW, kT80);  // Re = 125917 violates the same range: no new message
-  const std::vector<std::string> w = c.validity_warnings();
-  ASSERT_EQ(w.size(), 3u);
-  int re = 0, re_a = 0, bh = 0;
-  for (const auto& s : w) {
-    EXPECT_NE(s.find("bench.churn"), std::string::npos) << s;
-    if (s.find("Re = 37991.6") != std::string::npos) ++re;
-    if (s.find("Re_A = 2267.86") != std::string::npos) ++re_a;
-    if (s.find("b/h_t0 = 7.84314") != std::string::npos) ++bh;
-  }
-  EXPECT_EQ(re, 1);
-  EXPECT_EQ(re_a, 1);
-  EXPECT_EQ(bh, 1);
-  // Inside every speed-dependent range (w = 20 rad/s: Re = 8068, Fr = 4.63, Re_A = 481.6, Fr_A = 72.5) nothing new.
-  c.reset_validity_warnings();
-  evaluate(c, m, 20.0, kT40);
-  ASSERT_EQ(c.validity_warnings().size(), 1u);
-  EXPECT_NE(c.validity_warnings()[0].find("b/h_t0"), std::string::npos);
-  // The dual evaluations (Jacobian) never record.
-  c.reset_validity_warnings();
-  Model m2("bench");
-  auto& c2 = m2.add<ChurningChangenet>("churn");
-  const int ns = c2.num_slots(), nr = c2.num_rows();
+  // ratio b/h_t0 = 48/6.12 = 7.84 is outside the printed 0.45..1.8 as well. Three warnings, at each of 5 points.
+  for (int i = 0; i < 5; ++i) count_at(c, m, kW, kT40, "40 degC");
+  count_at(c, m, kW, kT80, "80 degC");  // Re = 125917, Re_A = 7516: the same two ranges again
+  ASSERT_EQ(log.entries().size(), 3u);
+  EXPECT_EQ(log.occasions(Occasion::OperatingPoint), 6);
+  const WarningEntry* re = test::find_warning(log, "10 < Re < 36000");
+  const WarningEntry* re_a = test::find_warning(log, "7 < Re_A < 2110");
+  const WarningEntry* bh = test::find_warning(log, "0.45 < b/h_t0 < 1.8");
+  ASSERT_TRUE(re && re_a && bh);
+  EXPECT_EQ(re->source, "bench.churn");
+  EXPECT_EQ(re->count, 6);
+  EXPECT_EQ(re_a->count, 6);
+  EXPECT_EQ(bh->count, 6);
+  EXPECT_EQ(re->first, "40 degC: Re = 37991.6");  // the values at the first occasion
+  EXPECT_EQ(re_a->first, "40 degC: Re_A = 2267.86");
+  EXPECT_EQ(bh->first, "40 degC: b/h_t0 = 7.84314");
+  // Inside every speed-dependent range (w = 20 rad/s: Re = 8068, Fr = 4.63, Re_A = 481.6, Fr_A = 72.5) only the
+  // geometric ratio holds.
+  count_at(c, m, 20.0, kT40, "slow");
+  EXPECT_EQ(log.occasions(Occasion::OperatingPoint), 7);
+  EXPECT_EQ(re->count, 6);
+  EXPECT_EQ(bh->count, 7);
+  // Evaluations while the log does not listen (the solver's trial states) do not report.
+  m.warning_log().clear();
+  evaluate(c, m, kW, kT40);
+  m.warning_log().count_occasion(Occasion::OperatingPoint, "not listened to");
+  EXPECT_TRUE(log.entries().empty());
+}
+
+TEST(ChurningChangenet, DualEvaluationsDoNotReport) {
+  Model m("bench");
+  auto& c = m.add<ChurningChangenet>("churn");
+  const int ns = c.num_slots(), nr = c.num_rows();
   std::vector<double> y(static_cast<std::size_t>(ns)), yp(y.size()), J(static_cast<std::size_t>(ns * nr));
-  y[static_cast<std::size_t>(c2.find_port("flange")->slot)] = kW;
-  y[static_cast<std::size_t>(c2.find_port("heat_port")->slot)] = kT40;
-  c2.local_jacobian(0.0, y.data(), yp.data(), m2.parameters().data() + c2.param_base(), nullptr, 1.0, 0.0, J.data());
-  EXPECT_TRUE(c2.validity_warnings().empty());
+  y[static_cast<std::size_t>(c.find_port("flange")->slot)] = kW;
+  y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = kT40;
+  m.warning_log().listen(true);
+  c.local_jacobian(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), nullptr, 1.0, 0.0, J.data());
+  m.warning_log().listen(false);
+  m.warning_log().count_occasion(Occasion::OperatingPoint, "Jacobian only");
+  EXPECT_TRUE(m.warning_log().entries().empty());
+  count_at(c, m, kW, kT40, "residual");  // the same state through the double residual does report
+  EXPECT_EQ(m.warning_log().entries().size(), 3u);
 }
 
 TEST(ChurningChangenet, NotImmersedGearIsReported) {
@@ -234,9 +257,11 @@ TEST(ChurningChangenet, NotImmersedGearIsReported) {
   const Local l = evaluate(c, m, kW, kT40);
   EXPECT_TRUE(std::isfinite(l.tau));
   EXPECT_GT(l.tau, 0.0);
-  bool found = false;
-  for (const auto& s : c.validity_warnings()) found = found || s.find("not immersed") != std::string::npos;
-  EXPECT_TRUE(found);
+  count_at(c, m, kW, kT40, "dry");
+  const WarningEntry* e = test::find_warning(m.warning_log(), "not immersed");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->count, 1);
+  EXPECT_NE(e->first.find("h_e = -0.06"), std::string::npos) << e->first;
 }
 
 TEST(ChurningChangenet, RegimeSwitchIsBlendedContinuously) {

@@ -3,6 +3,9 @@
 
 #include "components/lubricant/lubricant.h"
 #include "components/lubricant/lubricant_presets.h"
+#include "components/losses/churning_changenet.h"
+#include "lib/model.h"
+#include "tests/test_support.h"
 
 namespace edrive {
 namespace {
@@ -25,6 +28,40 @@ TEST(Lubricant, OilViscosityUbbelohdeWalther) {
   EXPECT_NEAR(nu(oil, 120.0), 4.432, 5e-4);
   // DIN 51563 constant c = 0.8: nu(80) = 9.683 (physics.md 2.1).
   EXPECT_NEAR(nu(oil, 80.0, 0.8), 9.683, 5e-4);
+}
+
+// The warnings of "lubricant BOT350M3" after one operating point of a churning component (which embeds the
+// oil) at T_C and 20 rad/s.
+std::vector<WarningEntry> oil_warnings_at(double T_C) {
+  Model m("bench");
+  auto& c = m.add<ChurningChangenet>("churn");
+  std::vector<double> y(static_cast<std::size_t>(c.num_slots()));
+  y[static_cast<std::size_t>(c.find_port("flange")->slot)] = 20.0;
+  y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = T_C + 273.15;
+  test::count_local_occasion(c, m, y, "point");
+  std::vector<WarningEntry> out;
+  for (const auto& e : m.warning_log().entries())
+    if (e.source == "lubricant BOT350M3") out.push_back(e);
+  return out;
+}
+
+TEST(Lubricant, WarnsOutsideTheRangeOfItsViscosityFit) {
+  // physics.md 2.1: the 40/100 degC fit is used from -10 to 150 degC; the simplified D341 needs nu >= 2 mm2/s.
+  // With A = 8.486534, B = 3.328155: nu(150) = 10^10^(A - B log10 423.15) - 0.7 = 2.898, nu(160) = 2.570,
+  // nu(300) = 0.8943, nu(-20) = 1185.4 mm2/s.
+  EXPECT_TRUE(oil_warnings_at(40.0).empty());
+  EXPECT_TRUE(oil_warnings_at(150.0).empty());  // the end of the range, nu = 2.898 >= 2
+  const auto hot = oil_warnings_at(160.0);     // outside the temperature range only
+  ASSERT_EQ(hot.size(), 1u);
+  EXPECT_NE(hot[0].message.find("from -10 to 150 degC"), std::string::npos) << hot[0].message;
+  EXPECT_EQ(hot[0].first, "point: T = 160.0 degC, nu = 2.57 mm2/s");
+  const auto very_hot = oil_warnings_at(300.0);  // `edrive map --temps 300`: both
+  ASSERT_EQ(very_hot.size(), 2u);
+  EXPECT_EQ(very_hot[0].first, "point: T = 300.0 degC, nu = 0.8943 mm2/s");
+  EXPECT_NE(very_hot[1].message.find("below 2 mm2/s"), std::string::npos) << very_hot[1].message;
+  const auto cold = oil_warnings_at(-20.0);
+  ASSERT_EQ(cold.size(), 1u);
+  EXPECT_EQ(cold[0].first, "point: T = -20.0 degC, nu = 1185 mm2/s");
 }
 
 TEST(Lubricant, GreaseBaseOilViscosity) {
