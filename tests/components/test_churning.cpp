@@ -13,6 +13,8 @@
 #include "components/losses/churning_changenet.h"
 #include "components/losses/churning_iso_tr14179.h"
 #include "components/losses/sump_geometry.h"
+#include "solver/transient_solver.h"
+#include "components/signal/step.h"
 #include "components/lubricant/lubricant.h"
 #include "components/lubricant/lubricant_presets.h"
 #include "tests/test_support.h"
@@ -262,6 +264,32 @@ TEST(ChurningChangenet, NotImmersedGearIsReported) {
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->count, 1);
   EXPECT_NE(e->first.find("h_e = -0.06"), std::string::npos) << e->first;
+}
+
+TEST(ChurningChangenet, TransientRunCountsWarningsPerOutputTime) {
+  // The wheel speed steps from 20 rad/s (inside every speed-dependent range, see above) to 94.185 rad/s
+  // (Re = 37992 > 36000 at 40 degC) at t = 4.5 s: the Re warning holds at the output times 5, 6, ..., 10 s, 6 of
+  // the 11 (0, 1, ..., 10 s); the geometric ratio b/h_t0 = 7.84 at all 11.
+  Model m("bench");
+  auto& c = m.add<ChurningChangenet>("churn");
+  auto& w = m.add<Step>("w", kW - 20.0, 20.0, 4.5, "rad/s");
+  auto& drive = m.add<SpeedSource>("drive");
+  auto& oil = m.add<FixedTemperature>("oil", kT40);
+  m.connect(w.y, drive.w_ref);
+  m.connect(drive.flange, c.flange);
+  m.connect(oil.port, c.heat_port);
+  m.assemble();
+  const Result r = TransientSolver(m, TransientOptions{}).simulate(0.0, TransientSolver::grid(0.0, 10.0, 1.0));
+  const WarningLog& log = m.warning_log();
+  ASSERT_EQ(r.num_samples(), 11u);
+  EXPECT_EQ(log.occasions(Occasion::OutputTime), 11);
+  const WarningEntry* re = test::find_warning(log, "10 < Re < 36000");
+  const WarningEntry* bh = test::find_warning(log, "0.45 < b/h_t0 < 1.8");
+  ASSERT_TRUE(re && bh);
+  EXPECT_EQ(re->occasion, Occasion::OutputTime);
+  EXPECT_EQ(re->count, 6);
+  EXPECT_EQ(re->first.substr(0, 12), "t = 5 s: Re ");
+  EXPECT_EQ(bh->count, 11);
 }
 
 TEST(ChurningChangenet, RegimeSwitchIsBlendedContinuously) {

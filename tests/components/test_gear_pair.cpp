@@ -439,6 +439,39 @@ TEST(GearPair, OilTemperatureFromTheHeatPort) {
   EXPECT_NEAR(hot.heat() / cold.heat(), std::pow(7.705 / 26.6, -0.05), 2e-5);
 }
 
+// The gear pair's validity warnings at the bench's steady state (one operating point).
+std::vector<WarningEntry> warnings_at(Bench& b) {
+  b.m.count_warning_occasion(Occasion::OperatingPoint, "p", 0.0, b.res.y.data());
+  return b.m.warning_log().entries();
+}
+
+TEST(GearPair, WarnsWhereTheStatedValidityOfItsLawsDoesNotHold) {
+  // physics.md 3.3, stage 1 at a = 104 mm: eps_1 = 1.08684 > 1, eps_2 = 0.73831, eps_alpha = 1.82515: Ohlendorf's
+  // H_V (valid for eps_1, eps_2 <= 1, physics.md 4.2) is used outside its range; the rigid-sharing form is not.
+  Bench ohlendorf(stage1(), MeshLossMethod::Niemann, GearLossFactorForm::Ohlendorf, kT1, kN1);
+  const auto w = warnings_at(ohlendorf);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].source, "bench.mesh");
+  EXPECT_NE(w[0].message.find("Ohlendorf"), std::string::npos);
+  EXPECT_EQ(w[0].first, "p: eps_alpha = 1.825, eps_1 = 1.087, eps_2 = 0.7383");
+  Bench rigid(stage1(), MeshLossMethod::Niemann, GearLossFactorForm::RigidSharing, kT1, kN1);
+  EXPECT_TRUE(warnings_at(rigid).empty());
+  // 160 degC: above the property clamp 150 degC (and the lubricant's fit range, physics.md 2.1, which the clamped
+  // temperature no longer violates).
+  Bench hot(stage1(), MeshLossMethod::Niemann, GearLossFactorForm::RigidSharing, kT1, kN1, 433.15);
+  const auto h = warnings_at(hot);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(h[0].first, "p: T = 160.0 degC");
+  // physics.md 4.3: v_SigmaC = 2 w_a rho_1C floored at 0.5 m/s; rho_1C = 8.8052 mm, so below w_a = 28.39 rad/s
+  // (271 rpm). 200 rpm: v_SigmaC = 2 * 20.944 * 0.0088052 = 0.369 m/s; 300 rpm: 0.553 m/s, inside.
+  Bench slow(stage1(), MeshLossMethod::Niemann, GearLossFactorForm::RigidSharing, kT1, 200.0);
+  const auto s = warnings_at(slow);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].first, "p: v_SigmaC = 0.369 m/s");
+  Bench faster(stage1(), MeshLossMethod::Niemann, GearLossFactorForm::RigidSharing, kT1, 300.0);
+  EXPECT_TRUE(warnings_at(faster).empty());
+}
+
 TEST(GearPair, PublishedCentreDistanceIsRejectedNamingTheComponent) {
   Model m("bench");
   try {

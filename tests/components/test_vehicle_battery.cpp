@@ -6,6 +6,7 @@
 #include "components/signal/constant.h"
 #include "components/vehicle/battery.h"
 #include "solver/transient_solver.h"
+#include "tests/test_support.h"
 
 namespace edrive {
 namespace {
@@ -50,6 +51,26 @@ TEST(VehicleBattery, InternalResistanceRootAndPowerBalance) {
   EXPECT_NEAR((34e3 + r.final_value("hv.bat.P_loss")) / (340.0 * I), 1.0, 1e-12);
   EXPECT_NEAR(r.final_value("hv.bat.U") * I / 34e3, 1.0, 1e-12);
   EXPECT_NEAR(r.final_value("hv.bat.E") / (10.0 * 340.0 * I), 1.0, 1e-9);
+}
+
+TEST(VehicleBattery, PowerBeyondItsMaximumWarns) {
+  // R_i = 0.1 Ohm: P_max = U0^2 / (4 R_i) = 340^2 / 0.4 = 289 kW. At 300 kW the current is held at
+  // U0 / (2 R_i) = 1700 A and the battery warns; at 289 kW - 1 W it does not.
+  Model m("hv");
+  BatterySpec spec;
+  spec.R_i_ohm = 0.1;
+  auto& bat = m.add<Battery>("bat", spec);
+  std::vector<double> y(static_cast<std::size_t>(bat.num_slots()));
+  const std::size_t p_slot = static_cast<std::size_t>(bat.find_port("P_el")->slot);
+  y[p_slot] = 289e3 - 1.0;
+  test::count_local_occasion(bat, m, y, "t = 1 s");
+  EXPECT_TRUE(m.warning_log().entries().empty());
+  y[p_slot] = 300e3;
+  test::count_local_occasion(bat, m, y, "t = 2 s");
+  ASSERT_EQ(m.warning_log().entries().size(), 1u);
+  EXPECT_EQ(m.warning_log().entries()[0].source, "hv.bat");
+  EXPECT_EQ(m.warning_log().entries()[0].count, 1);
+  EXPECT_EQ(m.warning_log().entries()[0].first, "t = 2 s: P_el = 300000 W");
 }
 
 }  // namespace
