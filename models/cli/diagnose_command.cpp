@@ -1,4 +1,5 @@
 #include "models/cli/diagnose_command.h"
+#include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
 
 #include <chrono>
@@ -189,8 +190,10 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   if (!o.json.empty()) {
     nlohmann::json j = diagnose::to_json(r);
     j["wall_s"] = wall;
+    j["warnings"] = warnings_json(bench.model().warning_log());
     analysis::write_json(j, o.json);
   }
+  print_warnings(bench.model().warning_log(), os);
   return 0;
 }
 

@@ -166,7 +166,7 @@ nlohmann::json to_json(const Report& r) {
   json det = json::array();
   for (const auto& e : r.screening) det.push_back({{"effect", id_of(r, e.effect)}, {"detectable_beta", num(e.detectable_beta)}});
   j["smallest_detectable"] = {{"rule", fmt::format("sum (effect_i / sigma_i)^2 >= {:g}", r.options.detectable_chi2)}, {"effects", det}};
-  j["warnings"] = r.warnings;
+  j["diagnosis_warnings"] = r.warnings;  // "warnings" is the model's warning log (the CLI adds it)
   j["options"] = {{"folds", r.options.folds}, {"seed", r.options.seed}, {"bootstrap", r.options.bootstrap}, {"max_effects", r.options.max_effects},
                   {"min_cv_gain", r.options.min_cv_gain}, {"max_delta_bic", r.options.max_delta_bic}, {"confound_cos", r.options.confound_cos},
                   {"region_depth", r.options.region_depth}, {"nonlinear_trials", r.options.nonlinear_trials}, {"refit", r.options.refit},
