@@ -463,18 +463,18 @@ void Model::assemble_impl(bool check) {
   assembled_ = true;
 }
 
-void Model::count_warning_occasion(Occasion kind, const std::string& where, double t, const double* y,
+void Model::count_warning_occasion(Occasion kind, const std::function<std::string()>& where, double t, const double* y,
                                    const double* yp) const {
-  const std::vector<double> zero(yp == nullptr ? unknowns_.size() : 0, 0.0);
-  std::vector<double> F(equations_.size());
+  occasion_yp_.assign(unknowns_.size(), 0.0);
+  occasion_F_.resize(equations_.size());
   // Listening only for this evaluation: the reports are those that hold at this state.
   struct Listen {
     WarningLog& log;
     explicit Listen(WarningLog& l) : log(l) { log.listen(true); }
     ~Listen() { log.listen(false); }
   } listen(warning_log_);
-  residual(t, y, yp == nullptr ? zero.data() : yp, F.data());
-  warning_log_.count_occasion(kind, where);
+  residual(t, y, yp == nullptr ? occasion_yp_.data() : yp, occasion_F_.data());
+  warning_log_.count_occasion(kind, warning_log_.has_pending() ? where() : std::string());
 }
 
 std::vector<double> Model::start_values() const {

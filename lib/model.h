@@ -2,6 +2,7 @@
 // residual F(t, y, y') = 0 with a fixed sparse Jacobian pattern; runs the structural check.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -93,7 +94,8 @@ class Model : public System {
   // Evaluates every component at the state (t, y, y') with the log listening and counts what they report as
   // one occasion at `where` (e.g. "t = 12.5 s"). y' may be nullptr (zeros: a steady state; the validity checks
   // read states, not derivatives).
-  void count_warning_occasion(Occasion kind, const std::string& where, double t, const double* y,
+  // `where` is called only if something was reported (a run counts thousands of output times).
+  void count_warning_occasion(Occasion kind, const std::function<std::string()>& where, double t, const double* y,
                               const double* yp = nullptr) const;
   const Component* find_component(const std::string& full_name) const;
 
@@ -166,6 +168,7 @@ class Model : public System {
   std::vector<int> row_match_;
   mutable std::vector<double> scratch_;
   mutable WarningLog warning_log_;
+  mutable std::vector<double> occasion_yp_, occasion_F_;  // scratch of count_warning_occasion
 };
 
 template <class T, class... Args>

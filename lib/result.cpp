@@ -24,7 +24,8 @@ void Result::reserve(std::size_t samples) {
 void Result::append(double t, const double* y) {
   times_.push_back(t);
   data_.insert(data_.end(), y, y + names_.size());
-  if (model_ != nullptr) model_->count_warning_occasion(Occasion::OutputTime, fmt::format("t = {:g} s", t), t, y);
+  if (model_ != nullptr)
+    model_->count_warning_occasion(Occasion::OutputTime, [t] { return fmt::format("t = {:g} s", t); }, t, y);
 }
 
 int Result::column_index(const std::string& name) const {

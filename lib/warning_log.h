@@ -33,6 +33,7 @@ class WarningLog {
   // Records `message` from `source` for the occasion being evaluated (ignored while not listening).
   // `detail`: the values at this evaluation (kept for the first occasion only).
   void report(std::string_view source, std::string_view message, std::string detail = {});
+  bool has_pending() const { return !pending_.empty(); }
   // Closes the occasion at `where` (e.g. "t = 12.5 s"): each warning reported since counts once there.
   void count_occasion(Occasion kind, const std::string& where);
   // Adds another log (another model of the same run): counts and occasions add up.

@@ -96,10 +96,11 @@ analysis::MapPoint GearboxBench::solve(const analysis::OperatingPoint& op) {
   }
   y_ = res.y;
   // One occasion of the warning log per operating point, at its converged steady state.
-  model_.count_warning_occasion(Occasion::OperatingPoint,
-                                fmt::format("{:g} degC, {:g} rpm, {:g} N m, {}", op.oil_temp_C, op.output_speed_rpm,
-                                            op.output_torque_Nm, analysis::to_string(op.mode)),
-                                0.0, y_.data());
+  auto where = [&op] {
+    return fmt::format("{:g} degC, {:g} rpm, {:g} N m, {}", op.oil_temp_C, op.output_speed_rpm, op.output_torque_Nm,
+                       analysis::to_string(op.mode));
+  };
+  model_.count_warning_occasion(Occasion::OperatingPoint, where, 0.0, y_.data());
   const std::vector<double> zero(y_.size(), 0.0);
   analysis::MapPoint mp;
   mp.op = op;

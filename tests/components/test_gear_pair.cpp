@@ -441,7 +441,7 @@ TEST(GearPair, OilTemperatureFromTheHeatPort) {
 
 // The gear pair's validity warnings at the bench's steady state (one operating point).
 std::vector<WarningEntry> warnings_at(Bench& b) {
-  b.m.count_warning_occasion(Occasion::OperatingPoint, "p", 0.0, b.res.y.data());
+  b.m.count_warning_occasion(Occasion::OperatingPoint, [] { return std::string("p"); }, 0.0, b.res.y.data());
   return b.m.warning_log().entries();
 }
 
