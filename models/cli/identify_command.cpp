@@ -1,4 +1,5 @@
 #include "models/cli/identify_command.h"
+#include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
 
 #include <iostream>
@@ -101,13 +102,15 @@ int run_identify(const IdentifyCommandOptions& o, std::ostream& os) {
                     {"validation", deviation_json(f.validation)}});
     }
     j["leave_one_run_out"] = fj;
-    j["warnings"] = r.warnings;
+    j["identification_warnings"] = r.warnings;
+    j["warnings"] = warnings_json(r.model_warnings);
     j["simulations"] = r.simulations;
     j["sensitivity_simulations"] = r.sensitivity_simulations;
     j["wall_s"] = r.wall_s;
     analysis::write_json(j, o.json);
     os << "  summary: " << o.json << "\n";
   }
+  print_warnings(r.model_warnings, os);
   return 0;
 }
 

@@ -189,6 +189,14 @@ ThermalFitProblem::ThermalFitProblem(const gearbox::GearboxSpec& spec, const std
 
 ThermalFitProblem::~ThermalFitProblem() = default;
 
+WarningLog ThermalFitProblem::warnings() const {
+  WarningLog all;
+  for (const auto& rb : benches_)
+    for (ThermalBench* bench : {rb->plain.get(), rb->sens.get()})
+      if (bench != nullptr) all.merge(bench->model().warning_log());
+  return all;
+}
+
 void ThermalFitProblem::evaluate(const std::vector<double>& p, std::vector<double>& r, std::vector<double>* J) {
   const std::size_t k = names_.size();
   if (p.size() != k) throw InputError(fmt::format("identify: {} parameter values for {} parameters", p.size(), k));
@@ -516,6 +524,7 @@ IdentificationResult identify(const gearbox::GearboxSpec& spec, const std::vecto
   }
   res.simulations = problem.simulations();
   res.sensitivity_simulations = problem.sensitivity_simulations();
+  res.model_warnings = problem.warnings();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall).count();
   return res;
 }

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/warning_log.h"
 #include "models/gearbox/gearbox_spec.h"
 #include "models/thermal/bench_run.h"
 #include "models/thermal/thermal_bench.h"
@@ -122,6 +123,8 @@ struct IdentificationResult {
   long simulations = 0, sensitivity_simulations = 0;
   double wall_s = 0.0;
   std::vector<std::string> warnings;
+  // The models' validity warnings over all simulations of the fit (lib/warning_log.h).
+  WarningLog model_warnings;
   std::vector<std::pair<std::string, double>> values() const;  // (full name, fitted value)
 };
 
@@ -149,6 +152,8 @@ class ThermalFitProblem {
   long simulations() const { return simulations_; }
   long sensitivity_simulations() const { return sensitivity_simulations_; }
   const IdentificationOptions& options() const { return options_; }
+  // The warning logs of all bench models, merged (every simulated output time is an occasion).
+  WarningLog warnings() const;
 
  private:
   struct RunBenches;
