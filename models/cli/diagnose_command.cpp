@@ -18,11 +18,11 @@
 #include "models/analysis/plots.h"
 #include "models/thermal/bench_run.h"
 #include "models/thermal/thermal_diagnosis.h"
+#include "models/diagnose/applied_effects.h"
 #include "models/diagnose/gearbox_diagnosis.h"
 #include "models/diagnose/synthetic_measurement.h"
 #include "models/gearbox/gearbox_bench.h"
 #include "models/gearbox/gearbox_spec.h"
-#include "models/gearbox/json_reader.h"
 
 namespace edrive::cli {
 
@@ -72,14 +72,12 @@ analysis::Comparison as_comparison(const analysis::MeasuredMap& m, const std::ve
   return c;
 }
 
-// Writes a copy of the data file with the accepted effects switched on ("effects": {id: beta}).
+// Writes a copy of the data file with the accepted effects switched on ("effects": {id: beta}), the user's text
+// otherwise unchanged.
 void write_applied(const std::string& model_path, const std::string& out, const diagnose::Report& r) {
-  nlohmann::json doc = json::parse_file(model_path);
-  nlohmann::json fx = doc.contains("effects") && doc["effects"].is_object() ? doc["effects"] : nlohmann::json::object();
-  for (const auto& s : r.selected) fx[r.effects[static_cast<std::size_t>(s.effect)].id] = s.beta;
-  fx["comment"] = "effects accepted by edrive diagnose (beta values); remove an entry to switch the effect off";
-  doc["effects"] = fx;
-  analysis::write_json(doc, out);
+  std::vector<std::pair<std::string, double>> betas;
+  for (const auto& s : r.selected) betas.emplace_back(r.effects[static_cast<std::size_t>(s.effect)].id, s.beta);
+  diagnose::write_applied_effects(model_path, out, betas);
 }
 
 // `edrive diagnose --runs A.csv,B.csv`: the diagnosis on bench temperature runs (docs/thermal.md).
