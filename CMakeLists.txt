@@ -13,16 +13,9 @@ option(EDRIVE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(EDRIVE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(EDRIVE_BUILD_TESTS "Build the unit tests" ON)
 option(EDRIVE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(EDRIVE_FUZZ "Build only the libFuzzer harnesses (clang, own build directory: make fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-
-find_package(SUNDIALS 6.4 REQUIRED)
-find_package(SuiteSparseKLU REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(fmt REQUIRED)
-find_package(nlohmann_json 3.11 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Ceres REQUIRED)
 
 add_library(edrive_warnings INTERFACE)
 target_compile_options(edrive_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -33,6 +26,20 @@ if(EDRIVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The fuzz build needs the input readers only (tests/fuzz/CMakeLists.txt), none of the libraries below.
+if(EDRIVE_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(SuiteSparseKLU REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Ceres REQUIRED)
 
 # lib/: the DAE framework.
 add_library(edrive_lib STATIC
