@@ -37,6 +37,7 @@ fuzz() {
 
 seeds=$root/tests/fuzz/seeds
 fuzz fuzz_gearbox_spec "$root/tests/fuzz/gearbox_json.dict" "$root/models/erad2450/erad2450.json"
+fuzz fuzz_gearbox_model "$root/tests/fuzz/gearbox_json.dict" "$root/models/erad2450/erad2450.json"
 fuzz fuzz_measured_map "$root/tests/fuzz/csv.dict" "$root/models/erad2450/measured_loss_40C.csv"
 fuzz fuzz_drive_cycle "$root/tests/fuzz/csv.dict" "$root"/models/cycles/*.csv
 fuzz fuzz_bench_run "$root/tests/fuzz/csv.dict" "$seeds"/bench_run/*.csv
