@@ -29,6 +29,9 @@ nlohmann::json parse_file(const std::string& path) {
     std::string what = e.what();
     const auto pos = what.find("parse error");
     throw InputError(fmt::format("{}:{}:{}: malformed JSON: {}", path, line, col, pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const nlohmann::json::exception& e) {
+    // Not a parse_error: a number too large for a double (out_of_range.406, e.g. 1e400). Found by fuzzing.
+    throw InputError(fmt::format("{}: malformed JSON: {}", path, e.what()));
   }
 }
 

@@ -58,6 +58,16 @@ TEST(CliErrors, UnknownBearingTypeListsTheAllowedOnes) {
   expect_failure(run("map --quiet --model " + f), f + ": /bearings/2/type: unknown value 'needle_roller' (allowed: deep_groove_ball, cylindrical_roller, tapered_roller)");
 }
 
+// Found by fuzzing (tests/fuzz, fuzz_gearbox_spec): a number beyond the range of a double made nlohmann::json throw
+// out_of_range, which escaped the reader as an internal error (exit 2) without the file's name.
+TEST(CliErrors, NumberTooLargeForADoubleNamesTheFile) {
+  const std::string f = edited_model("bad_overflow.json", R"("b_mm": 42)", "\"b_mm\": 1e3082450");
+  const CliRun r = run("map --quiet --model " + f);
+  expect_failure(r, f + ": malformed JSON: ");
+  EXPECT_NE(r.output.find("number overflow"), std::string::npos) << r.output;
+  EXPECT_EQ(r.code, 1) << r.output;  // an input error, not an internal one
+}
+
 TEST(CliErrors, ImpossibleCentreDistanceNamesTheStage) {
   const std::string f = edited_model("bad5.json", R"("centre_distance_mm": 104.0)", "\"centre_distance_mm\": 90");
   const CliRun r = run("map --quiet --model " + f);
