@@ -21,7 +21,7 @@ using Betas = std::vector<std::pair<std::string, double>>;
 nlohmann::json parse_text(std::string_view text, const std::string& file) {
   try {
     return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for a number like 1e400
     throw InputError(fmt::format("{}: malformed JSON: {}", file, e.what()));
   }
 }

@@ -55,6 +55,7 @@ TEST(AppliedEffects, EffectsThatIsNotAnObjectIsReplacedByOne) {
 TEST(AppliedEffects, MalformedTextIsAnInputErrorNamingTheFile) {
   test::expect_error<InputError>([] { apply("{\"a\": }", {}); }, {"f.json", "malformed JSON"});
   test::expect_error<InputError>([] { apply("[]", {}); }, {"f.json", "root must be an object"});
+  test::expect_error<InputError>([] { apply("{\"a\": 1e400}", {}); }, {"f.json", "malformed JSON", "number overflow"});
 }
 
 TEST(AppliedEffects, UnwritableOutputNamesItAndLeavesNoPart) {
