@@ -18,7 +18,10 @@ add_library(edrive_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_spec.cpp
   ${PROJECT_SOURCE_DIR}/models/analysis/operating_point.cpp
   ${PROJECT_SOURCE_DIR}/models/vehicle/drive_cycle.cpp
-  ${PROJECT_SOURCE_DIR}/models/thermal/bench_run.cpp)
+  ${PROJECT_SOURCE_DIR}/models/thermal/bench_run.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/json_text_scanner.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/json_text_patch.cpp
+  ${PROJECT_SOURCE_DIR}/models/diagnose/applied_effects.cpp)
 target_include_directories(edrive_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
 # -O1 -g: fast enough to fuzz, readable stack traces; asserts stay on whatever the build type.
 target_compile_options(edrive_fuzz_readers PUBLIC -O1 -g -UNDEBUG ${EDRIVE_FUZZ_SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)
@@ -50,7 +53,7 @@ function(edrive_fuzzer harness library)
   target_link_libraries(${harness} PRIVATE ${library} edrive_warnings)
   add_dependencies(edrive_fuzzers ${harness})
 endfunction()
-foreach(harness fuzz_gearbox_spec fuzz_measured_map fuzz_drive_cycle fuzz_bench_run fuzz_name_value)
+foreach(harness fuzz_gearbox_spec fuzz_measured_map fuzz_drive_cycle fuzz_bench_run fuzz_name_value fuzz_applied_effects)
   edrive_fuzzer(${harness} edrive_fuzz_readers)
 endforeach()
 edrive_fuzzer(fuzz_gearbox_model edrive_fuzz_model)

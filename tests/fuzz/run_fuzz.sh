@@ -42,6 +42,7 @@ fuzz fuzz_measured_map "$root/tests/fuzz/csv.dict" "$root/models/erad2450/measur
 fuzz fuzz_drive_cycle "$root/tests/fuzz/csv.dict" "$root"/models/cycles/*.csv
 fuzz fuzz_bench_run "$root/tests/fuzz/csv.dict" "$seeds"/bench_run/*.csv
 fuzz fuzz_name_value "" "$seeds"/name_value/*
+fuzz fuzz_applied_effects "$root/tests/fuzz/gearbox_json.dict" "$root/models/erad2450/erad2450.json" "$seeds"/applied_effects/*
 
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: findings in ${failed[*]} (reproduce: build-fuzz/tests/fuzz/<harness> <artifact>)"
