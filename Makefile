@@ -12,7 +12,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 WERROR ?= OFF
 DEBIAN_PACKAGES := cmake g++ make pkg-config libsundials-dev libsuitesparse-dev libeigen3-dev libgtest-dev \
   libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libfmt-dev libceres-dev gnuplot-nox
-FUZZ_PACKAGES := cmake make clang-14 libfuzzer-14-dev nlohmann-json3-dev libfmt-dev
+FUZZ_PACKAGES := cmake make clang-14 libfuzzer-14-dev nlohmann-json3-dev libfmt-dev libeigen3-dev libsuitesparse-dev
 FUZZ_SECONDS ?= 60
 CMAKE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DEDRIVE_WERROR=$(WERROR)
 

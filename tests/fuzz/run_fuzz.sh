@@ -26,7 +26,7 @@ fuzz() {
   local done_line exec_s
   done_line=$(grep -E '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE|INITED)' "$log" | tail -1)
   exec_s=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$')
-  printf '%-18s exec/s %-7s %s  corpus files %s  %s\n' "$name" "${exec_s:-?}" \
+  printf '%-20s exec/s %-7s %s  corpus files %s  %s\n' "$name" "${exec_s:-?}" \
     "$(grep -oE 'cov: [0-9]+ ft: [0-9]+' <<<"$done_line")" "$(find "$corpus" -type f | wc -l)" \
     "$([ $rc -eq 0 ] && echo ok || echo "FINDING (exit $rc, log $log)")"
   if [ $rc -ne 0 ]; then
