@@ -20,10 +20,12 @@ struct Layout {
 };
 
 bool is_blank(std::string_view s) { return s.find_first_not_of(" \t") == std::string_view::npos; }
+// nlohmann::json ends a line comment at a carriage return too, so a lone CR is a line break here as well.
+bool has_line_break(std::string_view s) { return s.find_first_of("\r\n") != std::string_view::npos; }
 
 // The spaces and tabs that start the line containing `pos`.
 std::string line_indent(std::string_view text, std::size_t pos) {
-  const auto nl = pos == 0 ? std::string_view::npos : text.rfind('\n', pos - 1);
+  const auto nl = pos == 0 ? std::string_view::npos : text.find_last_of("\r\n", pos - 1);
   const std::size_t start = nl == std::string_view::npos ? 0 : nl + 1;
   std::size_t end = start;
   while (end < pos && (text[end] == ' ' || text[end] == '\t')) ++end;
@@ -45,7 +47,7 @@ Layout layout_of(std::string_view text, const TextObject& obj) {
   if (text.find("\r\n") != std::string_view::npos) l.newline = "\r\n";
   const std::string own = line_indent(text, obj.span.begin);
   if (obj.members.empty()) {
-    l.multi_line = between(text, obj.span.begin, obj.span.end).find('\n') != std::string_view::npos;
+    l.multi_line = has_line_break(between(text, obj.span.begin, obj.span.end));
     l.indent = own + l.unit;
     return l;
   }
@@ -53,8 +55,8 @@ Layout layout_of(std::string_view text, const TextObject& obj) {
   const std::size_t before = obj.members.size() > 1 ? obj.members[obj.members.size() - 2].value.end : obj.span.begin;
   const std::string_view lead = between(text, before, last.key_span.begin);
   const std::string_view colon = between(text, last.key_span.end, last.value.begin);
-  if (colon.find_first_of("/\n") == std::string_view::npos) l.colon = std::string(colon);
-  l.multi_line = lead.find('\n') != std::string_view::npos;
+  if (colon.find_first_of("/\r\n") == std::string_view::npos) l.colon = std::string(colon);
+  l.multi_line = has_line_break(lead);
   l.indent = line_indent(text, last.key_span.begin);
   if (l.indent.size() > own.size() && l.indent.compare(0, own.size(), own) == 0) l.unit = l.indent.substr(own.size());
   if (!l.multi_line) l.gap = one_line_gap(lead, obj.members.size(), l.colon);
@@ -85,20 +87,17 @@ bool same_value(std::string_view old_text, const nlohmann::ordered_json& value) 
 }
 
 // The end of the comments that follow `pos` on the same line (a new member goes after them, not inside them).
-std::size_t after_trailing_comments(std::string_view text, std::size_t pos) {
+std::size_t after_trailing_comments(const TextScanner& scanner, std::size_t pos) {
+  const std::string_view text = scanner.text();
   std::size_t end = pos;
   while (true) {
     std::size_t p = end;
     while (p < text.size() && (text[p] == ' ' || text[p] == '\t')) ++p;
-    if (text.substr(p, 2) == "//") {
-      const auto nl = text.find('\n', p);
-      if (nl == std::string_view::npos) return text.size();
-      return nl > p && text[nl - 1] == '\r' ? nl - 1 : nl;
-    }
-    if (text.substr(p, 2) != "/*") return end;
-    const auto close = text.find("*/", p + 2);
-    if (close == std::string_view::npos || text.substr(p, close - p).find('\n') != std::string_view::npos) return end;
-    end = close + 2;
+    if (!scanner.is_comment_at(p)) return end;
+    const std::size_t close = scanner.comment_end(p);
+    if (text[p + 1] == '/') return close < text.size() && text[close] == '\0' ? close + 1 : close;  // up to the line break
+    if (has_line_break(between(text, p, close))) return end;  // a block comment over lines: the member goes before it
+    end = close;
   }
 }
 
@@ -107,20 +106,21 @@ std::string insert_into_empty(std::string_view text, const TextObject& obj, cons
   const std::size_t close = obj.span.end - 1;
   if (!l.multi_line) return out.insert(close, member);
   // The new member on its own line above the closing brace (after any comment lines inside the braces).
-  const std::size_t nl = text.rfind('\n', close);
+  const std::size_t nl = text.find_last_of("\r\n", close);  // after the '{': the object spans lines
   if (is_blank(between(text, nl + 1, close))) {
-    const std::size_t at = nl > 0 && text[nl - 1] == '\r' ? nl - 1 : nl;
+    const std::size_t at = text[nl] == '\n' && text[nl - 1] == '\r' ? nl - 1 : nl;
     return out.insert(at, l.newline + l.indent + member);
   }
   return out.insert(close, l.newline + l.indent + member + l.newline + line_indent(text, obj.span.begin));
 }
 
-std::string insert_member(std::string_view text, const TextObject& obj, const Layout& l, const std::string& member) {
+std::string insert_member(const TextScanner& scanner, const TextObject& obj, const Layout& l, const std::string& member) {
+  const std::string_view text = scanner.text();
   if (obj.members.empty()) return insert_into_empty(text, obj, l, member);
   std::string out(text);
   const std::size_t last_end = obj.members.back().value.end;
   if (!l.multi_line) return out.insert(last_end, "," + l.gap + member);
-  out.insert(after_trailing_comments(text, last_end), l.newline + l.indent + member);
+  out.insert(after_trailing_comments(scanner, last_end), l.newline + l.indent + member);
   return out.insert(last_end, ",");  // the comma belongs right after the value, before a trailing comment
 }
 
@@ -145,7 +145,7 @@ std::string set_member(std::string_view text, const std::vector<std::string>& ob
     const std::string replacement = render(value, l, line_indent(text, m->key_span.begin));
     return std::string(text).replace(m->value.begin, m->value.end - m->value.begin, replacement);
   }
-  return insert_member(text, obj, l, nlohmann::json(key).dump() + l.colon + render(value, l, l.indent));
+  return insert_member(scanner, obj, l, nlohmann::json(key).dump() + l.colon + render(value, l, l.indent));
 }
 
 }  // namespace edrive::json

@@ -40,8 +40,9 @@ std::size_t TextScanner::skip_blank(std::size_t pos) const {
   while (pos < text_.size()) {
     if (is_space(text_[pos])) {
       ++pos;
-    } else if (text_[pos] == '/' && pos + 1 < text_.size() && (text_[pos + 1] == '/' || text_[pos + 1] == '*')) {
+    } else if (is_comment_at(pos)) {
       pos = comment_end(pos);
+      if (pos < text_.size() && text_[pos] == '\0') ++pos;  // the NUL that ended a line comment belongs to it
     } else {
       break;
     }
@@ -49,10 +50,15 @@ std::size_t TextScanner::skip_blank(std::size_t pos) const {
   return pos;
 }
 
+bool TextScanner::is_comment_at(std::size_t pos) const {
+  return pos + 1 < text_.size() && text_[pos] == '/' && (text_[pos + 1] == '/' || text_[pos + 1] == '*');
+}
+
 std::size_t TextScanner::comment_end(std::size_t pos) const {
   if (text_[pos + 1] == '/') {
-    const auto nl = text_.find('\n', pos + 2);
-    return nl == std::string_view::npos ? text_.size() : nl;
+    // As nlohmann::json reads it: a line comment ends at a line feed, a carriage return or a NUL byte.
+    const auto end = text_.find_first_of(std::string_view("\n\r\0", 3), pos + 2);
+    return end == std::string_view::npos ? text_.size() : end;
   }
   const auto close = text_.find("*/", pos + 2);
   if (close == std::string_view::npos) fail(pos, "unterminated comment");
@@ -76,7 +82,7 @@ std::size_t TextScanner::container_end(std::size_t open) const {
       i = string_end(i);
       continue;
     }
-    if (c == '/' && i + 1 < text_.size() && (text_[i + 1] == '/' || text_[i + 1] == '*')) {
+    if (is_comment_at(i)) {
       i = comment_end(i);
       continue;
     }

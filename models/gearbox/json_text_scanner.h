@@ -46,11 +46,15 @@ class TextScanner {
   std::size_t skip_blank(std::size_t pos) const;
   // The end of the value that starts at `pos`.
   std::size_t value_end(std::size_t pos) const;
+  // A "//" or "/*" at `pos`.
+  bool is_comment_at(std::size_t pos) const;
+  // The end of the comment at `pos`: after the "*/", or at the character that ends a line comment (line feed,
+  // carriage return or NUL, as nlohmann::json reads it).
+  std::size_t comment_end(std::size_t pos) const;
 
  private:
   std::size_t string_end(std::size_t open) const;
   std::size_t container_end(std::size_t open) const;
-  std::size_t comment_end(std::size_t pos) const;  // pos at "//" or "/*"
   [[noreturn]] void fail(std::size_t pos, const std::string& problem) const;
 
   std::string_view text_;

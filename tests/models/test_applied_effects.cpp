@@ -58,6 +58,16 @@ TEST(AppliedEffects, MalformedTextIsAnInputErrorNamingTheFile) {
   test::expect_error<InputError>([] { apply("{\"a\": 1e400}", {}); }, {"f.json", "malformed JSON", "number overflow"});
 }
 
+// The input fuzz_applied_effects found (tests/fuzz): the line comment ends at the '\r' for nlohmann::json, so the
+// root is the empty object before it and what follows the NUL byte is not read. The effects go into that object;
+// every other byte stays.
+TEST(AppliedEffects, FuzzFoundCommentEndingAtACarriageReturn) {
+  using namespace std::string_literals;
+  const std::string head = "\t\t\t{ //\x1a" "e\x01\t\t\t\t\t\t\t", tail = "\r}\0\x07\0{} {\n\"h\": //\n\"niemann\"}"s;
+  const std::string out = apply(head + tail, {{"w", 0.5}});
+  EXPECT_EQ(out, head + "\n\t\t\t  \"effects\": {\n\t\t\t    \"comment\": " + kComment + ",\n\t\t\t    \"w\": 0.5\n\t\t\t  }" + tail);
+}
+
 TEST(AppliedEffects, UnwritableOutputNamesItAndLeavesNoPart) {
   const std::string model = std::string(EDRIVE_SOURCE_DIR) + "/models/erad2450/erad2450.json";
   const std::string out = ::testing::TempDir() + "no_such_dir/applied.json";

@@ -79,6 +79,16 @@ TEST(JsonTextPatch, CommentsStayWhereTheyAre) {
   EXPECT_EQ(set("/* head */ {\"a\": /* x */ 1}", {}, "a", 2), "/* head */ {\"a\": /* x */ 2}");
 }
 
+// Found by fuzzing (tests/fuzz, fuzz_applied_effects): nlohmann::json ends a line comment at a carriage return or a
+// NUL byte as well as at a line feed; the scanner read on to the next line feed and patched another object.
+TEST(JsonTextPatch, LineCommentsEndWhereTheParserEndsThem) {
+  using namespace std::string_literals;
+  EXPECT_EQ(set("{\r  \"a\": 1 // c\r}", {}, "b", 2), "{\r  \"a\": 1, // c\n  \"b\": 2\r}");
+  EXPECT_EQ(set("{ // c\r}", {}, "a", 1), "{ // c\n  \"a\": 1\r}");
+  EXPECT_EQ(set("{\n  \"a\": 1 // c\0\n}"s, {}, "b", 2), "{\n  \"a\": 1, // c\0\n  \"b\": 2\n}"s);
+  EXPECT_EQ(set("{\"a\": // c\0 1}"s, {}, "a", 2), "{\"a\": // c\0 2}"s);
+}
+
 TEST(JsonTextPatch, WindowsLineEndingsAreContinued) {
   EXPECT_EQ(set("{\r\n  \"a\": 1\r\n}\r\n", {}, "b", 2), "{\r\n  \"a\": 1,\r\n  \"b\": 2\r\n}\r\n");
 }
