@@ -4,7 +4,13 @@
 
 namespace edrive {
 
-std::string to_string(Occasion o) { return o == Occasion::OperatingPoint ? "operating point" : "output time"; }
+std::string to_string(Occasion o) {
+  switch (o) {
+    case Occasion::OperatingPoint: return "operating point";
+    case Occasion::OutputTime: return "output time";
+    default: return "measured row";
+  }
+}
 
 void WarningLog::report(std::string_view source, std::string_view message, std::string detail) {
   if (!listening_) return;
@@ -40,13 +46,13 @@ void WarningLog::merge(const WarningLog& other) {
     if (e.count == 0) e.first = o.first;
     e.count += o.count;
   }
-  for (int k = 0; k < 2; ++k) occasions_[k] += other.occasions_[k];
+  for (int k = 0; k < 3; ++k) occasions_[k] += other.occasions_[k];
 }
 
 void WarningLog::clear() {
   pending_.clear();
   entries_.clear();
-  occasions_[0] = occasions_[1] = 0;
+  occasions_[0] = occasions_[1] = occasions_[2] = 0;
 }
 
 std::vector<std::string> warning_lines(const WarningLog& log) {

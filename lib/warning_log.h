@@ -15,8 +15,9 @@
 
 namespace edrive {
 
-enum class Occasion { OperatingPoint, OutputTime };
-std::string to_string(Occasion o);  // "operating point", "output time"
+// MeasuredRow: a row of a measured file held against the data (a rating, the envelope it implies).
+enum class Occasion { OperatingPoint, OutputTime, MeasuredRow };
+std::string to_string(Occasion o);  // "operating point", "output time", "measured row"
 
 struct WarningEntry {
   std::string source;   // full name of the reporting component (or property model)
@@ -52,7 +53,7 @@ class WarningLog {
   bool listening_ = false;
   std::vector<Pending> pending_;
   std::vector<WarningEntry> entries_;
-  int occasions_[2] = {0, 0};
+  int occasions_[3] = {0, 0, 0};
 };
 
 // "warning (at 22 of 136 operating points, first at ...): <source>: <message>", one line per entry.

@@ -146,6 +146,23 @@ int root_cb(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user) {
   }
 }
 
+// Switches of one instant that the event iteration undid (a lock released at once: Backward -> Stuck -> Backward)
+// are no switch: the mode it settled at is the one it had. Right after a break-away at loose tolerances, noise
+// of w_rel around zero can make IDAS locate such a lock. A slide-through (Forward -> Stuck -> Backward) stays.
+void drop_round_trips(EventRecord& ev) {
+  auto same = [](const ModeChange& a, const ModeChange& b) { return a.component == b.component && a.mode == b.mode; };
+  std::vector<ModeChange> kept;
+  for (const ModeChange& mc : ev.changes) {
+    const auto first = std::find_if(ev.changes.begin(), ev.changes.end(), [&](const ModeChange& o) { return same(o, mc); });
+    const auto last = std::find_if(ev.changes.rbegin(), ev.changes.rend(), [&](const ModeChange& o) { return same(o, mc); });
+    if (first->from != last->to) kept.push_back(mc);
+  }
+  if (kept.size() == ev.changes.size()) return;
+  ev.changes = std::move(kept);
+  ev.components.clear();
+  for (const ModeChange& mc : ev.changes) ev.components.push_back(mc.component);
+}
+
 void error_handler(int /*code*/, const char* module, const char* function, char* msg, void* user) {
   auto* cb = static_cast<Callbacks*>(user);
   cb->ida_message = fmt::format("{}/{}: {}", module, function, msg);
@@ -514,6 +531,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
       before = model_.modes();
       changed = model_.recheck_modes(t_at, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp), direction);
     }
+    drop_round_trips(ev);
   };
   {
     // Modes consistent with the initial state (Modelica's initial event iteration).

@@ -135,7 +135,7 @@ std::string line_list(const std::vector<int>& lines) {
 
 Envelope envelope_of(const gearbox::GearboxSpec& g) { return g.rating ? rated_envelope(g) : implied_envelope(g); }
 
-std::vector<std::string> check_envelope(const MeasuredMap& m, const gearbox::GearboxSpec& g, bool allow_outside_rating) {
+std::vector<EnvelopeFinding> envelope_findings(const MeasuredMap& m, const gearbox::GearboxSpec& g, bool allow_outside_rating) {
   const Envelope e = envelope_of(g);
   std::map<std::string, Finding> found;  // key: field and direction
   auto flag = [&](const MeasuredPoint& p, const std::string& field, double value, const std::string& relation, double limit,
@@ -159,12 +159,23 @@ std::vector<std::string> check_envelope(const MeasuredMap& m, const gearbox::Gea
     if (e.oil_temp_C && p.op.oil_temp_C > e.oil_temp_C->second)
       flag(p, "oil_temp_C", p.op.oil_temp_C, "above", e.oil_temp_C->second, "degC", e.temp_basis);
   }
-  std::vector<std::string> warnings;
+  std::vector<EnvelopeFinding> findings;
   for (const auto& [key, f] : found)
-    warnings.push_back(fmt::format("{}: {} row(s) {}: {} {}; line(s) {}", m.source, f.lines.size(),
-                                   e.rated ? "outside the rating, used because of --allow-outside-rating"
-                                           : fmt::format("beyond the envelope the gearbox data implies (no rating in {})", g.source),
-                                   f.field, f.limit_text, line_list(f.lines)));
+    findings.push_back({fmt::format("{}: {} {}", e.rated ? "outside the rating, used because of --allow-outside-rating"
+                                                        : fmt::format("beyond the envelope the gearbox data implies (no rating in {})", g.source),
+                                    f.field, f.limit_text),
+                        f.lines});
+  return findings;
+}
+
+std::vector<std::string> check_envelope(const MeasuredMap& m, const gearbox::GearboxSpec& g, bool allow_outside_rating) {
+  std::vector<std::string> warnings;
+  for (const auto& f : envelope_findings(m, g, allow_outside_rating)) {
+    // "<file>: 2 row(s) outside the rating, ...: output_torque_Nm above ...; line(s) 3, 5"
+    const auto colon = f.message.find(": ");
+    warnings.push_back(fmt::format("{}: {} row(s) {}: {}; line(s) {}", m.source, f.lines.size(), f.message.substr(0, colon),
+                                   f.message.substr(colon + 2), line_list(f.lines)));
+  }
   return warnings;
 }
 

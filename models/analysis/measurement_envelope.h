@@ -30,4 +30,12 @@ Envelope envelope_of(const gearbox::GearboxSpec& g);
 // problem with the number of rows and their lines. Outside an implied envelope: such warnings only.
 std::vector<std::string> check_envelope(const MeasuredMap& m, const gearbox::GearboxSpec& g, bool allow_outside_rating);
 
+// The same check, structured: one finding per distinct problem ("outside the rating, used because of
+// --allow-outside-rating: output_torque_Nm above 5568.15 N m (...)") with the file lines of its rows.
+struct EnvelopeFinding {
+  std::string message;
+  std::vector<int> lines;
+};
+std::vector<EnvelopeFinding> envelope_findings(const MeasuredMap& m, const gearbox::GearboxSpec& g, bool allow_outside_rating);
+
 }  // namespace edrive::analysis

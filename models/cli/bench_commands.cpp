@@ -130,8 +130,10 @@ void print_comparison(const analysis::Comparison& c, std::ostream& os) {
 
 int run_compare(const CompareOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.common.model);
-  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  WarningLog rows;
+  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, rows);
   auto bench = make_bench(o.common, spec);
+  bench->model().warning_log().merge(rows);
   const analysis::Comparison c = run_comparison(*bench, m);
   if (!o.common.quiet) print_comparison(c, os);
   analysis::write_comparison_csv(c, o.out);
@@ -157,11 +159,13 @@ struct CalibrateOptions {
 
 int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.common.model);
-  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  WarningLog rows;
+  const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, rows);
   // The validation map is checked before the fit, so a refused row costs no calibration run.
   const std::optional<analysis::MeasuredMap> v =
-      o.validate.empty() ? std::nullopt : std::optional(read_measured_for(o.validate, spec, o.allow_outside_rating, os));
+      o.validate.empty() ? std::nullopt : std::optional(read_measured_for(o.validate, spec, o.allow_outside_rating, rows));
   auto bench = make_bench(o.common, spec);
+  bench->model().warning_log().merge(rows);
   analysis::CalibrationOptions co;
   co.classes = o.classes;
   const auto t0 = clock_type::now();

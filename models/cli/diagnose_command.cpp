@@ -130,8 +130,10 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   if (!o.runs.empty()) return run_time_series_diagnosis(o, os);
   const auto t0 = std::chrono::steady_clock::now();
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
-  analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, os);
+  WarningLog rows;
+  analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, rows);
   gearbox::GearboxBench bench(spec);
+  bench.model().warning_log().merge(rows);
   const int filled = apply_noise_model(m, o.noise, bench.ratio());
   diagnose::Options opt;
   opt.seed = o.seed;

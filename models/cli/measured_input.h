@@ -5,15 +5,16 @@
 #include <ostream>
 #include <string>
 
+#include "lib/warning_log.h"
 #include "models/analysis/operating_point.h"
 #include "models/gearbox/gearbox_spec.h"
 
 namespace edrive::cli {
 
-// Throws InputError for a row outside the rating unless allow_outside_rating; prints every remaining problem
-// once as "warning: ..." with its number of rows.
+// Throws InputError for a row outside the rating unless allow_outside_rating; every remaining problem goes into
+// `log`, counted per measured row (shown once at the end of the command with the model's warnings).
 analysis::MeasuredMap read_measured_for(const std::string& path, const gearbox::GearboxSpec& spec, bool allow_outside_rating,
-                                        std::ostream& os);
+                                        WarningLog& log);
 
 // The option text shared by compare, calibrate and diagnose.
 inline constexpr const char* kAllowOutsideRatingHelp =

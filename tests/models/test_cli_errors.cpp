@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/models/edited_data_file.h"
 #include "tests/test_support.h"
 
@@ -187,12 +189,20 @@ TEST(CliErrors, MeasuredRowOutsideTheRatingIsRefusedByEveryCommand) {
 TEST(CliErrors, AllowOutsideRatingTurnsTheRefusalIntoOneWarningWithTheRowCount) {
   const std::string m = temp_file("cli_allow.csv", kMeasuredHeader + "50,110,40,58\n6000,110,40,900\n100,532,40,700\n6500,110,40,1000\n");
   const std::string out = ::testing::TempDir() + "allowed_compare.csv";
-  const CliRun cmp = run("compare --quiet --allow-outside-rating --measured " + m + " --out " + out);
+  const std::string js = ::testing::TempDir() + "allowed_compare.json";
+  const CliRun cmp = run("compare --quiet --allow-outside-rating --measured " + m + " --out " + out + " --json " + js);
   EXPECT_EQ(cmp.code, 0) << cmp.output;
   EXPECT_EQ(count(cmp.output, "outside the rating"), 1u) << cmp.output;
-  EXPECT_NE(cmp.output.find("warning: " + m + ": 2 row(s) outside the rating, used because of --allow-outside-rating: output_torque_Nm above 5568.15 N m"),
+  // Rows 2 and 4 of the 4 (file lines 3 and 5) exceed 626 N m x 8.895 = 5568.15 N m.
+  EXPECT_NE(cmp.output.find("warning (at 2 of 4 measured rows, first at line 3): " + m +
+                            ": outside the rating, used because of --allow-outside-rating: output_torque_Nm above 5568.15 N m"),
             std::string::npos) << cmp.output;
-  EXPECT_NE(cmp.output.find("line(s) 3, 5"), std::string::npos) << cmp.output;
+  std::ifstream jf(js);
+  const nlohmann::json j = nlohmann::json::parse(jf);
+  bool in_json = false;
+  for (const auto& w : j.at("warnings"))
+    in_json = in_json || (w.at("occasion") == "measured row" && w.at("count") == 2 && w.at("of") == 4);
+  EXPECT_TRUE(in_json) << j.dump();
   const CliRun cal = run("calibrate --allow-outside-rating --classes mesh --measured " + m + " --factors-out " + ::testing::TempDir() + "allowed_factors.json");
   EXPECT_EQ(cal.code, 0) << cal.output;
   EXPECT_EQ(count(cal.output, "outside the rating"), 1u) << cal.output;
@@ -204,9 +214,9 @@ TEST(CliErrors, WithoutRatingARowBeyondTheDataEnvelopeIsWarnedWithItsLine) {
   const std::string m = temp_file("cli_envelope.csv", kMeasuredHeader + "50,110,40,58\n20000,110,40,900\n");
   const CliRun r = run("compare --quiet --model " + f + " --measured " + m + " --out " + ::testing::TempDir() + "envelope_compare.csv");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: " + m + ": 1 row(s) beyond the envelope the gearbox data implies"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning (at 1 of 2 measured rows, first at line 3): " + m + ": beyond the envelope the gearbox data implies"),
+            std::string::npos) << r.output;
   EXPECT_NE(r.output.find("output_torque_Nm above 13889.5 N m"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("line(s) 3"), std::string::npos) << r.output;
 }
 
 TEST(CliErrors, CoastRowWithLossAboveItsInputPowerIsRefused) {

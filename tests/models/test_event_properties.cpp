@@ -224,23 +224,6 @@ std::vector<RefEvent> switches(const Trajectories& run, const std::vector<std::s
   return out;
 }
 
-// Drops the lock + break-away pairs of one component at one instant (a stuck phase of zero length: the
-// holding torque found after the lock exceeds the peak, event iteration). Right after a break-away at loose
-// tolerances, integration noise of w_rel around zero can make IDAS locate such a lock; Modelica's references
-// show no event there, and the trajectory is that of uninterrupted sliding.
-std::vector<RefEvent> without_zero_length_locks(std::vector<RefEvent> s) {
-  for (std::size_t i = 0; i + 1 < s.size();) {
-    const RefEvent &a = s[i], &b = s[i + 1];
-    if (a.component == b.component && a.t == b.t && a.to == 0 && b.from == 0 && a.from == b.to) {
-      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i) + 2);
-      i = i > 0 ? i - 1 : 0;
-    } else {
-      ++i;
-    }
-  }
-  return s;
-}
-
 // Event time band: the reference's own accuracy, plus the shift of a located event by the integration error
 // of the states that cross (grows with rtol and with the time they have been integrated over).
 double event_band(const Case& c, double rtol) { return c.reference_time_accuracy_s + 50.0 * rtol * std::max(1.0, c.stop_s); }
@@ -250,7 +233,7 @@ void expect_reference_sequence(const Trajectories& run, const Case& c, const Dra
   std::vector<RefEvent> expected;
   for (const auto& e : c.events)
     if (e.t < d.stop - band) expected.push_back(e);
-  std::vector<RefEvent> got = without_zero_length_locks(switches(run, c.friction_elements));
+  std::vector<RefEvent> got = switches(run, c.friction_elements);
   // A reference event within the band of the stop time may or may not have happened.
   if (got.size() == expected.size() + 1 && got.back().t >= d.stop - band) got.pop_back();
   std::string listed;
