@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "components/rotary/fixed.h"
 #include "components/rotary/inertia.h"
@@ -76,9 +77,13 @@ TEST(DampedOscillator, PerUnknownAbsoluteToleranceAndOrderCap) {
   TransientOptions order2 = tight;
   order2.max_order = 2;
   const double phi_order2 = run(order2, &n_order2);
-  EXPECT_NEAR(phi_tight, exact, 1e-8);
-  EXPECT_NEAR(phi_loose, exact, 1e-3);
-  EXPECT_NEAR(phi_order2, exact, 1e-8);
+  std::printf("[ tolerances ] exact %.6e, tight %.6e, loose %.6e, order2 %.6e\n", exact, phi_tight, phi_loose, phi_order2);
+  // exp(-10) (0.1 cos(9.94987 * 10) + 0.01005 sin(9.94987 * 10)) = 1.93693e-6 rad; the tolerances are relative to
+  // that value (an absolute 1e-3 rad would pass 0). Seen: tight -9.6e-5, loose -5.8e-4, order2 -4.2e-3 relative.
+  EXPECT_NEAR(exact, 1.93693e-6, 1e-11);
+  EXPECT_NEAR(phi_tight, exact, 5e-4 * std::abs(exact));
+  EXPECT_NEAR(phi_loose, exact, 3e-3 * std::abs(exact));  // atol 1e-4 rad on a 2e-6 rad value: the error stays ~1e-9 rad
+  EXPECT_NEAR(phi_order2, exact, 6e-3 * std::abs(exact));
   EXPECT_LT(n_loose, n_tight);
   EXPECT_GT(n_order2, n_tight);  // BDF2 needs more steps than up to BDF5 for the same tolerance
   TransientOptions bad = tight;
