@@ -17,6 +17,7 @@
 #include "lib/error.h"
 #include "lib/grid_table.h"
 #include "models/erad2450/erad2450_vehicle.h"
+#include "models/gearbox/gearbox_bench.h"
 #include "models/gearbox/gearbox_spec.h"
 #include "models/vehicle/drive_cycle.h"
 #include "models/vehicle/dwell_classification.h"
@@ -158,6 +159,50 @@ TEST(Erad2450Vehicle, WltcEnergyBalanceClosesWithEveryTermReported) {
   // The wheel work covers the road load, the brakes and the kinetic energy of the body and wheels (the drive line
   // beyond the hubs is the gearbox, shafts and rotor): drive - return = road + brakes + slope + dKE(body, wheels).
   EXPECT_GT(e.wheel_drive_J, e.road_loss_J);
+  // The balance itself, with the kinetic work the meters of the body and the four wheels give (the rotor's and the
+  // gearbox shafts' lie beyond the hubs); the tyre slip power is drawn at the rear hubs too. It closes to the
+  // balance's own tolerance, 1e-4 of the discharge (seen: 0.28 kJ = 1.5e-5, the residual above); leaving out
+  // the slip (117 kJ) or the kinetic work (13.3 kJ) is 7e-4 of it or more.
+  const Result& raw = wltc_run("physical").raw;
+  double dKE_body_wheels = 0.0;
+  for (const char* body : {"body", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"})
+    dKE_body_wheels += raw.final_value(fmt::format("vehicle.e_kinetic_{}.E", body));
+  const double lhs = e.wheel_drive_J - e.wheel_brake_J;
+  const double rhs = e.road_loss_J + e.brake_front_J + e.brake_rear_J + e.slope_J + e.tyre_slip_J + dKE_body_wheels;
+  std::printf("[ WLTC wheel balance, kJ ] drive %.4f - return %.4f = %.4f; road %.4f + brakes %.4f + slope %.4f + slip %.4f + "
+              "dKE %.4f = %.4f\n",
+              e.wheel_drive_J / 1e3, e.wheel_brake_J / 1e3, lhs / 1e3, e.road_loss_J / 1e3, (e.brake_front_J + e.brake_rear_J) / 1e3,
+              e.slope_J / 1e3, e.tyre_slip_J / 1e3, dKE_body_wheels / 1e3, rhs / 1e3);
+  EXPECT_NEAR(lhs, rhs, 1e-4 * e.battery_discharge_J);
+  EXPECT_GT(dKE_body_wheels, 0.9 * e.kinetic_change_J);  // the body carries nearly all the kinetic work
+}
+
+TEST(Erad2450Vehicle, KineticChangeOfATraceEndingAtSpeedIsHalfMeffVSquared) {
+  // A user trace that does not end at rest: 0 -> 36 km/h in 10 s (1 s samples), then 5 s at 36 km/h, read from a
+  // CSV as `edrive cycle --cycle FILE` reads it. The state-based change of kinetic energy is then, by hand,
+  // 1/2 m_eff v_end^2 with m_eff = 2500 + 4 * 1.8 / 0.336^2 + 0.072 * 8.895^2 / 0.336^2 = 2614.2 kg (the map gearbox
+  // has no inertia of its own; CoastDownFrom100KmhMatchesAHandIntegration) and v_end ~ 10 m/s:
+  // 0.5 * 2614.2 * 10^2 = 130.71 kJ. The rear tyres' slip (~0.5 % of the wheel speed at ~1 kN) changes the wheel
+  // and rotor terms by < 1e-3 of that.
+  std::string csv = "time_s,speed_kmh\n";
+  for (int t = 0; t <= 15; ++t) csv += fmt::format("{},{}\n", t, t <= 10 ? 3.6 * t : 36.0);
+  const vehicle::DriveCycle c = vehicle::load_drive_cycle(write_temp("ramp_to_36.csv", csv), kModels);
+  VehicleOptions o;
+  o.gearbox = "map";
+  o.loss_table = loss_table();
+  Erad2450Vehicle car(spec(), c, o);
+  const CycleResult r = car.simulate();
+  const double v_end = r.raw.final_value(car.names().v);
+  const double m_eff = 2614.2;
+  EXPECT_NEAR(car.effective_mass_kg(), m_eff, 0.05);
+  EXPECT_NEAR(v_end, 10.0, 0.1);
+  EXPECT_NEAR(0.5 * m_eff * 10.0 * 10.0, 130.71e3, 1.0);
+  const double dKE_hand = 0.5 * m_eff * v_end * v_end;
+  std::printf("[ ramp to 36 km/h ] v_end %.4f m/s, dKE states %.2f J, metered %.2f J, hand %.2f J\n", v_end,
+              r.energy.kinetic_change_states_J, r.energy.kinetic_change_J, dKE_hand);
+  EXPECT_NEAR(r.energy.kinetic_change_states_J / dKE_hand, 1.0, 5e-4);  // seen: +8e-5
+  EXPECT_NEAR(r.energy.kinetic_change_J / dKE_hand, 1.0, 1e-3);         // seen: +2e-4  // the metered work: within the integration error
+  EXPECT_LT(r.energy.relative_error, 1e-4);
 }
 
 TEST(Erad2450Vehicle, WltcRegenerationRespectsEveryLimit) {
@@ -324,7 +369,10 @@ TEST(Erad2450Vehicle, CruiseTractiveForceEqualsRoadLoadByHand) {
 TEST(Erad2450Vehicle, CoastDownFrom100KmhMatchesAHandIntegration) {
   // Machine off, no brakes, from 100 km/h for 30 s. Hand: m_eff dv/dt = -(F_roll(v) + F_aero(v)) - P_gb(t)/v with
   // m_eff = 2500 + 4 * 1.8 / 0.336^2 + 0.072 * 8.895^2 / 0.336^2 = 2614.2 kg (the map gearbox has no inertia of its
-  // own) and P_gb the gearbox drag the run reports (the map's loss), integrated by RK4 at 0.01 s.
+  // own) and P_gb the gearbox drag, integrated by RK4 at 0.01 s. P_gb is not taken from the run: it is the physical
+  // bench model (GearboxBench, the model the map is generated from) at no load (the machine is off: the input
+  // torque is 0, the output carries only the drag torque, ~7 N m, whose mesh loss is < 1 W) and the oil temperature
+  // of the run, solved at 5 speeds over 80..100 km/h and interpolated linearly in v.
   VehicleOptions o;
   o.gearbox = "map";
   o.loss_table = loss_table();
@@ -337,10 +385,30 @@ TEST(Erad2450Vehicle, CoastDownFrom100KmhMatchesAHandIntegration) {
   const double m_eff = 2500 + 4 * 1.8 / (0.336 * 0.336) + 0.072 * i * i / (0.336 * 0.336);
   EXPECT_NEAR(car.effective_mass_kg() / m_eff, 1.0, 1e-12);
   const auto r = car.simulate();
-  const Table1D P_gb("gearbox drag", {r.time_s}, r.trace("loss_total_W"), Interpolation::Linear, Extrapolation::Hold);
-  auto dvdt = [&](double t, double v) {
+  const auto& T_oil = r.trace("T_oil_C");
+  const double T_oil_mean = 0.5 * (T_oil.front() + T_oil.back());
+  EXPECT_LT(T_oil.back() - T_oil.front(), 2.0);  // one oil temperature for the whole run
+  gearbox::GearboxBench bench(spec());
+  std::vector<double> v_grid, P_grid;
+  for (const double v_kmh : {80.0, 85.0, 90.0, 95.0, 100.0}) {
+    const double n_out = v_kmh / 3.6 / 0.336 * 30.0 / std::numbers::pi;  // 100 km/h: 789.6 rpm
+    v_grid.push_back(v_kmh / 3.6);
+    P_grid.push_back(bench.solve({0.0, n_out, T_oil_mean, analysis::PowerFlow::Motor}).loss_W);
+  }
+  const Table1D P_gb("gearbox drag", {v_grid}, P_grid, Interpolation::Linear, Extrapolation::Linear);
+  // The run's drag (the map's loss) against the bench at the start (100 km/h) and the end speed.
+  const auto& drag = r.trace("loss_total_W");
+  const double P_end = P_gb(r.trace("v_kmh").back() / 3.6);
+  std::printf("[ coast-down ] oil %.2f..%.2f C; drag at 100 km/h: run %.1f W, bench %.1f W; at the end: run %.1f W, bench %.1f W\n",
+              T_oil.front(), T_oil.back(), drag.front(), P_grid.back(), drag.back(), P_end);
+  // The map interpolates linearly between its nodes (20/40 degC, 532/900 rpm, 0/-40 N m) a loss that is convex in
+  // temperature and speed, so it lies above the bench in between (seen: +6.5 % at the start, 25 degC, 790 rpm).
+  EXPECT_GT(drag.front() / P_gb(100 / 3.6), 1.0);
+  EXPECT_LT(drag.front() / P_gb(100 / 3.6), 1.08);
+  EXPECT_NEAR(drag.back() / P_end, 1.0, 0.08);
+  auto dvdt = [&](double, double v) {
     const double f_R = 0.007 + 0.002 * v / (100 / 3.6);
-    return -(f_R * 2500 * 9.81 + 0.5 * 1.18 * 0.35 * 2.65 * v * v + P_gb(t) / v) / m_eff;
+    return -(f_R * 2500 * 9.81 + 0.5 * 1.18 * 0.35 * 2.65 * v * v + P_gb(v) / v) / m_eff;
   };
   double v = 100 / 3.6, t = 0.0;
   const double h = 0.01;
@@ -428,7 +496,10 @@ TEST(CycleCommand, BadCycleFileFailsWithFileAndLine) {
   const auto bad = write_temp("cli_bad.csv", "time_s,speed_kmh\n0,0\n1,5\n1,6\n");
   const auto out = (std::filesystem::temp_directory_path() / "edrive_cycle_cli_bad.txt").string();
   const int rc = std::system(fmt::format("'{}' cycle --cycle '{}' > '{}' 2>&1", EDRIVE_CLI, bad, out).c_str());
-  EXPECT_NE(rc, 0);
+  // An error exit 1..127, not success and not a crash (a signal: WIFSIGNALED, or 128 + signal through the shell).
+  ASSERT_TRUE(WIFEXITED(rc)) << rc;
+  EXPECT_GE(WEXITSTATUS(rc), 1);
+  EXPECT_LE(WEXITSTATUS(rc), 127);
   std::ifstream f(out);
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find(bad + ":4:"), std::string::npos) << text;
