@@ -46,6 +46,14 @@ struct CliRun {
   std::string output;
 };
 
+// A command-line error: exit code 1..127 (neither success nor a crash: a signal gives -1 from run_cli, or
+// 128 + signal through a shell) and every fragment in the output.
+inline void expect_cli_error(const CliRun& r, const std::vector<std::string>& fragments) {
+  EXPECT_GE(r.code, 1) << r.output;
+  EXPECT_LE(r.code, 127) << r.output;
+  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "expected '" << f << "' in: " << r.output;
+}
+
 #ifdef EDRIVE_CLI
 inline CliRun run_cli(const std::string& args) {
   const std::string cmd = std::string(EDRIVE_CLI) + " " + args + " 2>&1";

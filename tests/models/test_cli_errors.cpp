@@ -31,10 +31,7 @@ std::string edited_model(const std::string& name, const std::string& from, const
   return temp_file(name, text);
 }
 
-void expect_failure(const CliRun& r, const std::string& needle) {
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
-}
+void expect_failure(const CliRun& r, const std::string& needle) { edrive::test::expect_cli_error(r, {needle}); }
 
 TEST(CliErrors, MalformedJsonNamesLineAndColumn) {
   const std::string f = temp_file("bad1.json", "{\n  \"name\": \"x\",\n  \"gears\": [ 1, ]\n}\n");
@@ -61,9 +58,7 @@ TEST(CliErrors, UnknownBearingTypeListsTheAllowedOnes) {
 
 TEST(CliErrors, ImpossibleCentreDistanceNamesTheStage) {
   const std::string f = edited_model("bad5.json", R"("centre_distance_mm": 104.0)", "\"centre_distance_mm\": 90");
-  const CliRun r = run("map --quiet --model " + f);
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("stage1"), std::string::npos) << r.output;
+  expect_failure(run("map --quiet --model " + f), "stage1");
 }
 
 TEST(CliErrors, MeasuredCsvProblemsNameFileAndLine) {
@@ -101,8 +96,9 @@ TEST(CliErrors, CycleParameterOverridesAreCheckedBeforeTheRun) {
 }
 
 TEST(CliErrors, UnknownCommandAndOptionFailCleanly) {
-  EXPECT_NE(run("frobnicate").code, 0);
-  EXPECT_NE(run("map --temps abc").code, 0);
+  // CLI11's parse errors (exit codes 106 and 104 of CLI::ExitCodes: an error, not a crash).
+  expect_failure(run("frobnicate"), "A subcommand is required");
+  expect_failure(run("map --temps abc"), "Could not convert: --temps = abc");
 }
 
 }  // namespace
@@ -131,11 +127,7 @@ TEST(CliErrors, ThermalRunOnADataFileWithoutThermalSectionNamesIt) {
 namespace {
 
 // A refusal: exit code 1..127 (not a crash, not success) and every fragment in the output.
-void expect_refusal(const CliRun& r, const std::vector<std::string>& fragments) {
-  EXPECT_GE(r.code, 1) << r.output;
-  EXPECT_LE(r.code, 127) << r.output;
-  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "expected '" << f << "' in: " << r.output;
-}
+void expect_refusal(const CliRun& r, const std::vector<std::string>& fragments) { edrive::test::expect_cli_error(r, fragments); }
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
