@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
+#include <vector>
 
 #include "components/signal/constant.h"
 #include "lib/model.h"
@@ -35,6 +38,11 @@ struct Probe {
 // Readable test parameter names in gtest output.
 void PrintTo(const RegistryEntry& e, std::ostream* os) { *os << e.type_name; }
 namespace {
+
+// Upper bound on the parameters one component skips at a range edge. Seen (2026-12-22): 11 parameters in 9
+// components, at most 2 in one (BearingSchaeffler: effect.F_ref, oil.alpha_p; SpinLossEffects: effect.c_w,
+// oil.alpha_p). Most are small positive values (alpha_p ~ 2e-8 1/Pa) for which the step h = 1e-6 crosses 0.
+constexpr std::size_t kMaxSkippedParameters = 2;
 
 class ComponentJacobian : public ::testing::TestWithParam<RegistryEntry> {};
 
@@ -93,12 +101,18 @@ TEST_P(ComponentJacobian, ParameterDerivativesMatchCentralDifferences) {
     yp[static_cast<std::size_t>(i)] = 0.3 * m.unknowns()[static_cast<std::size_t>(i)].nominal;
   }
   std::vector<double> dp(static_cast<std::size_t>(n)), Fp(static_cast<std::size_t>(n)), Fm(static_cast<std::size_t>(n));
+  // A parameter whose value lies within h of its range's edge cannot take a central difference: it is skipped, but
+  // counted and named, so that a change of defaults or ranges cannot quietly leave a component's parameters untested.
+  std::vector<std::string> skipped;
   for (int p = 0; p < static_cast<int>(m.parameters().size()); ++p) {
     m.residual_param_derivative(0.4, y.data(), yp.data(), p, dp.data());
     const double v = m.parameters().value(p);
     const double h = 1e-6 * std::max(1.0, std::abs(v));
     const auto& range = m.parameters().info(p).range;
-    if (!range.contains(v - h) || !range.contains(v + h)) continue;
+    if (!range.contains(v - h) || !range.contains(v + h)) {
+      skipped.push_back(m.parameters().info(p).name);
+      continue;
+    }
     m.parameters().set(p, v + h);
     m.residual(0.4, y.data(), yp.data(), Fp.data());
     m.parameters().set(p, v - h);
@@ -111,14 +125,24 @@ TEST_P(ComponentJacobian, ParameterDerivativesMatchCentralDifferences) {
           << m.parameters().info(p).name << ")";
     }
   }
+  if (!skipped.empty()) {
+    std::string list;
+    for (const auto& name : skipped) list += " " + name;
+    std::printf("[ parameters at a range edge ] %s: %zu of %zu skipped:%s\n", GetParam().type_name.c_str(), skipped.size(),
+                m.parameters().size(), list.c_str());
+  }
+  EXPECT_LE(skipped.size(), kMaxSkippedParameters) << GetParam().type_name;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, ComponentJacobian, ::testing::ValuesIn(ComponentRegistry::instance().entries()),
                          [](const ::testing::TestParamInfo<RegistryEntry>& p) { return p.param.type_name; });
 
 TEST(ComponentRegistry, CoversTheCoreLibrary) {
-  // The registry is filled by static registration in each component's .cpp.
-  EXPECT_GE(ComponentRegistry::instance().entries().size(), 24u);
+  // The registry is filled by static registration in each component's .cpp: 57 EDRIVE_REGISTER_COMPONENT uses in
+  // components/ and models/ plus 2 direct ComponentRegistry::add calls (ConvectionSignal, ThermalCapacityLinearCp)
+  // = 59 (2026-12-22). Exact, so that a component whose registration the linker drops (or a new one) is noticed:
+  // a new component updates this count.
+  EXPECT_EQ(ComponentRegistry::instance().entries().size(), 59u);
 }
 
 }  // namespace
