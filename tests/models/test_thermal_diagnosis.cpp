@@ -4,7 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <map>
 #include <random>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "models/diagnose/gearbox_diagnosis.h"
 #include "models/gearbox/gearbox_spec.h"
@@ -34,22 +39,31 @@ std::vector<Programme> programmes() {
 }
 
 // Truth = the model with a hidden effect (every parameter carrying it set to beta) + Gaussian noise sigma (seeded).
-BenchRun measured(const Programme& programme, const std::string& id, double beta, double sigma, unsigned seed) {
-  ThermalBenchOptions o;
-  o.energy_meters = false;
-  o.start_temp_C = programme.start_C;
-  ThermalBench bench(erad2450(), programme.run, o);
-  if (!id.empty()) {
-    const auto params = diagnose::effect_parameters(bench.model(), id);
-    EXPECT_FALSE(params.empty()) << id;
-    for (int p : params) bench.model().parameters().set(p, beta);
+// The noise-free truth is simulated once per (programme, effect, beta) and shared by the seeds.
+const std::vector<double>& truth(std::size_t k, const Programme& programme, const std::string& id, double beta) {
+  static std::map<std::tuple<std::size_t, std::string, double>, std::vector<double>> cache;
+  auto [it, fresh] = cache.try_emplace({k, id, beta});
+  if (fresh) {
+    ThermalBenchOptions o;
+    o.energy_meters = false;
+    o.start_temp_C = programme.start_C;
+    ThermalBench bench(erad2450(), programme.run, o);
+    if (!id.empty()) {
+      const auto params = diagnose::effect_parameters(bench.model(), id);
+      EXPECT_FALSE(params.empty()) << id;
+      for (int p : params) bench.model().parameters().set(p, beta);
+    }
+    it->second = bench.simulate().temperature("oil");
   }
-  const ThermalRunResult r = bench.simulate();
+  return it->second;
+}
+
+BenchRun measured(std::size_t k, const Programme& programme, const std::string& id, double beta, double sigma, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, sigma);
   BenchRun m = programme.run;
   m.source = fmt::format("synthetic run ({} = {}, seed {})", id.empty() ? "nothing" : id, beta, seed);
-  m.oil_temp_C = r.temperature("oil");
+  m.oil_temp_C = truth(k, programme, id, beta);
   for (double& T : m.oil_temp_C) T += noise(rng);
   return m;
 }
@@ -63,58 +77,78 @@ TimeSeriesOptions options() {
 std::vector<BenchRun> with_effect(const std::string& id, double beta, unsigned seed) {
   std::vector<BenchRun> out;
   unsigned s = seed;
-  for (const auto& p : programmes()) {
-    out.push_back(measured(p, id, beta, 0.5, s++));
-  }
+  const auto progs = programmes();
+  for (std::size_t k = 0; k < progs.size(); ++k) out.push_back(measured(k, progs[k], id, beta, 0.5, s++));
   return out;
 }
 
+// The verdicts rest on the noise: each is checked over `seeds` noise draws (seed, seed + 100, ...), as a rate. A
+// diagnosis takes ~3.5 s here, so the weakest effect (h_speed) gets 3 draws and the others 2 (~+18 s in all).
+std::vector<TimeSeriesReport> reports(const std::string& id, double beta, unsigned seed, int seeds) {
+  std::vector<TimeSeriesReport> out;
+  for (int i = 0; i < seeds; ++i) out.push_back(diagnose_runs(erad2450(), with_effect(id, beta, seed + 100u * static_cast<unsigned>(i)), options()));
+  std::printf("%s", out.front().text.c_str());
+  return out;
+}
+
+int count_if(const std::vector<TimeSeriesReport>& reps, const std::function<bool(const TimeSeriesReport&)>& f) {
+  return static_cast<int>(std::count_if(reps.begin(), reps.end(), f));
+}
+
+bool accepts_first(const TimeSeriesReport& r, const std::string& id) { return !r.accepted.empty() && r.accepted.front().id == id; }
+bool screens_first(const TimeSeriesReport& r, const std::string& id) { return !r.screening.empty() && r.screening.front().id == id; }
 
 TEST(ThermalDiagnosis, NullCaseAcceptsNothing) {
-  const auto runs = with_effect("", 0.0, 3);
-  const auto rep = diagnose_runs(erad2450(), runs, options());
-  std::printf("%s", rep.text.c_str());
-  EXPECT_TRUE(rep.accepted.empty());
-  EXPECT_LT(rep.rms_before_K, 0.6);  // noise sigma 0.5 K
+  const auto reps = reports("", 0.0, 3, 2);
+  const int kSeeds = 2;
+  // No false acceptance in any of the draws (the gates: CV gain >= 10 %, dBIC <= -6).
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return r.accepted.empty(); }), kSeeds);
+  for (const auto& r : reps) EXPECT_LT(r.rms_before_K, 0.6);  // noise sigma 0.5 K
 }
 
 TEST(ThermalDiagnosis, ConvectionGrowingWithSpeedRanksFirst) {
-  const auto runs = with_effect("h_speed", 0.15, 5);
-  const auto rep = diagnose_runs(erad2450(), runs, options());
-  std::printf("%s", rep.text.c_str());
-  ASSERT_FALSE(rep.screening.empty());
-  EXPECT_EQ(rep.screening.front().id, "h_speed");
-  ASSERT_FALSE(rep.accepted.empty());
-  EXPECT_EQ(rep.accepted.front().id, "h_speed");
-  EXPECT_NEAR(rep.accepted.front().beta, 0.15, 3.0 * rep.accepted.front().se + 0.02);
-  EXPECT_LT(rep.rms_after_K, 0.6);
+  const auto reps = reports("h_speed", 0.15, 5, 3);
+  const int kSeeds = 3;
+  // The weakest effect of the four (dBIC ~ -210 on seed 5): ranked and accepted first in every draw, beta within
+  // 3 standard errors (+ 0.02) in at least kSeeds - 1 of them.
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return screens_first(r, "h_speed"); }), kSeeds);
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return accepts_first(r, "h_speed"); }), kSeeds);
+  EXPECT_GE(count_if(reps,
+                     [](const TimeSeriesReport& r) {
+                       return accepts_first(r, "h_speed") &&
+                              std::abs(r.accepted.front().beta - 0.15) < 3.0 * r.accepted.front().se + 0.02;
+                     }),
+            kSeeds - 1);
+  for (const auto& r : reps) EXPECT_LT(r.rms_after_K, 0.6);
 }
 
 TEST(ThermalDiagnosis, HiddenWindageIsALossEffectNotAHeatTransferError) {
-  const auto runs = with_effect("windage_w3", 2.0, 7);
-  const auto rep = diagnose_runs(erad2450(), runs, options());
-  std::printf("%s", rep.text.c_str());
-  ASSERT_FALSE(rep.accepted.empty());
-  EXPECT_EQ(rep.screening.front().id, "windage_w3");
-  EXPECT_EQ(rep.accepted.front().id, "windage_w3");
-  EXPECT_FALSE(rep.heat_transfer_only.reaches_noise_floor) << rep.heat_transfer_only.rms_K;
-  EXPECT_LT(rep.rms_after_K, 0.6);
+  const auto reps = reports("windage_w3", 2.0, 7, 2);
+  const int kSeeds = 2;
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return screens_first(r, "windage_w3"); }), kSeeds);
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return accepts_first(r, "windage_w3"); }), kSeeds);
+  for (const auto& r : reps) {
+    EXPECT_FALSE(r.heat_transfer_only.reaches_noise_floor) << r.heat_transfer_only.rms_K;
+    EXPECT_LT(r.rms_after_K, 0.6);
+  }
 }
 
 TEST(ThermalDiagnosis, SealTemperatureLawIsIdentifiedAheadOfThePreloadChange) {
-  const auto runs = with_effect("seal_temp", 0.8, 11);
-  const auto rep = diagnose_runs(erad2450(), runs, options());
-  std::printf("%s", rep.text.c_str());
-  const double c = rep.cos_between("seal_temp", "bearing_preload_temp");
-  std::printf("[thermal diagnosis] cos(seal_temp, bearing_preload_temp) on the transient runs = %.3f\n", c);
-  ASSERT_FALSE(rep.accepted.empty());
-  EXPECT_EQ(rep.accepted.front().id, "seal_temp");
-  EXPECT_NEAR(rep.accepted.front().beta, 0.8, 0.05);
-  EXPECT_LT(rep.rms_after_K, 0.6);
-  // Honest: as long as the two signatures are this close, the report must say so.
-  if (std::abs(c) > 0.98) {
+  const auto reps = reports("seal_temp", 0.8, 11, 2);
+  const int kSeeds = 2;
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return accepts_first(r, "seal_temp"); }), kSeeds);
+  EXPECT_EQ(count_if(reps, [](const TimeSeriesReport& r) { return accepts_first(r, "seal_temp") && std::abs(r.accepted.front().beta - 0.8) < 0.05; }),
+            kSeeds);
+  for (const auto& r : reps) {
+    EXPECT_LT(r.rms_after_K, 0.6);
+    // The lumped network makes the two signatures nearly parallel (|cos| 0.98-0.99: see the DISABLED test
+    // below), and the report must say so, in every draw. Asserted, not conditional: a network that separates them
+    // fails here and is the moment to enable TransientRunSeparatesSealTemperatureLawFromPreloadChange.
+    const double c = r.cos_between("seal_temp", "bearing_preload_temp");
+    std::printf("[thermal diagnosis] cos(seal_temp, bearing_preload_temp) on the transient runs = %.3f\n", c);
+    EXPECT_GT(std::abs(c), 0.98);
     bool flagged = false;
-    for (const auto& g : rep.confounded_groups)
+    for (const auto& g : r.confounded_groups)
       flagged |= std::find(g.begin(), g.end(), "seal_temp") != g.end() && std::find(g.begin(), g.end(), "bearing_preload_temp") != g.end();
     EXPECT_TRUE(flagged);
   }
