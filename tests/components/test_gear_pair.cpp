@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "components/losses/gear_pair.h"
@@ -384,6 +385,14 @@ TEST(GearPair, GeneratorModeTakesTheLoadFromTheWheel) {
     return L.T_sliding + L.T_rolling;
   };
   EXPECT_NEAR(s.heat(), T_sr(kT1 + T_sr(kT1)) * w1, 1e-6 * s.heat());
+  // Independent anchor by hand from physics.md 5 (stage 1, a = 104, 100 N m, 8000 rpm): P_g + P_r = 342.29 + 46.55
+  // = 388.84 W, T_L(100) = 388.84 / 837.758 = 0.46415 N m, so the driving load is T_d = 100.46415 N m
+  // (eps = 0.0046415). P_g ~ F_N f_g with f_g = 0.0127 log10(0.02966 F_nu / ...): d f_g / d ln F = 0.0127 / ln 10
+  // = 0.0055155, at f_g ~ 0.028 (0.02777 at A): P_g x (1 + eps (1 + 0.0055155 / 0.028)) = 342.29 x 1.005556
+  // = 344.19 W; P_r ~ F_r ~ e_h ~ F_nu^-0.13: 46.55 x (1 - 0.13 eps) = 46.52 W. Sum 390.71 W (f_g 0.025..0.030
+  // moves it by < 0.1 W).
+  std::printf("[ generator, sliding + rolling ] heat %.3f W (hand 390.71 W)\n", s.heat());
+  EXPECT_NEAR(s.heat(), 390.71, 0.4);
   EXPECT_NEAR(s.power_in() / s.heat(), 1.0, 1e-9);
 }
 
