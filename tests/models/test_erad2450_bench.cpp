@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "lib/units.h"
@@ -150,8 +151,55 @@ TEST_F(Erad2450Bench, NoLoadBearingAndSealLossesMatchPhysicsSheet) {
   EXPECT_LT(bearings, 801.4 * 1.001111 * 1.03);
 }
 
+// Independent anchors per loss class at two operating points: input 8000 rpm (output 8000 / 8.894815 = 899.40 rpm),
+// output 889.4815 N m (= 100 N m x 8.894815, so the stage-1 pinion carries ~100 N m as in physics.md 4.3), oil
+// 40 degC (A) and 80 degC (B). Hand values from ../shared/docs/physics.md with the data of erad2450.json.
+//  Seals (physics.md 8, P = 7.69e-6 d^2 n, no temperature law): 88.835 + 71.117 + 11.066 + 11.066 = 182.08 W, A and B.
+//  Mesh (physics.md 4.3 test vector, Niemann, R_a 0.5 um, K_A = X_L = 1 as in the data file, rigid sharing = Ohlendorf
+//  for eps_1, eps_2 <= 1): 539.65 W (stage 1, 100 N m) and 639.18 W (stage 2, 292.593 N m) at 40 degC. P = P_in mu H_V
+//  with mu ~ (F_bt / b)^0.2 eta^-0.05, so P ~ T^1.2 eta^-0.05 at a fixed speed. The transmitted torque is the output
+//  torque carried back through the drag of each shaft (the losses of B31, B32, B33, S31, S32 and churning on the
+//  output shaft, B21, B22 on the intermediate one, taken from this point's breakdown: ~1 % corrections):
+//   A: stage 2 (889.48 + 117.78 W / 94.185 rad/s) / 3.04 = 293.00 N m: 639.18 x (293.00 / 292.593)^1.2 = 640.25 W;
+//      stage 1 (293.00 + 640.6 W / 286.32 rad/s + 259.7 W / 286.32) / 2.925926 = 101.21 N m: 539.65 x 1.01459 = 547.52 W.
+//   B: eta80 = nu80 rho80 = 9.655 x 0.79805 = 7.705 mPa s (physics.md 2.1, 7.3; rho = 852 (1 - 0.0009742 x 65)),
+//      (7.705 / 26.6)^-0.05 = 1.0639; stage 2 (889.48 + 87.33 / 94.185) / 3.04 = 292.90 N m: 639.18 x 1.0639 x 1.00125
+//      = 680.89 W; stage 1 (292.90 + 681.7 / 286.32 + 153.2 / 286.32) / 2.925926 = 101.10 N m: 539.65 x 1.0639 x 1.01321
+//      = 581.72 W.
+//  Bearings (physics.md 7.3, Schaeffler M_0): the grease bearings carry no load term here, so B01 = B02 = 147.83 W
+//  and B33 = 2.82 W at 40 degC, 52.76 / 52.76 / 1.01 W at 80 degC; the class is at least the M_0 sum, 801.4 W
+//  (40 degC) and 332.8 W (80 degC), and at 50 N m (M_1 small) within 3 % above it.
+//  Churning: no hand value yet (the sheet's Changenet regimes, physics.md 6.3, give 24.8 W (Re_c < 6000 form) or
+//  282 W (Re_c > 9000 form) at A, Re_c = 15 700; the component blends them its own way): only its bounds.
+TEST_F(Erad2450Bench, LossClassesAgainstHandValuesAtTwoOperatingPoints) {
+  const double n_out = 8000.0 / 8.894815, T_out = 889.4815;
+  struct Case {
+    double oil_C, mesh1, mesh2, grease_input, b33, m0_sum;
+  };
+  for (const Case& c : {Case{40.0, 547.52, 640.25, 147.83, 2.82, 801.4}, Case{80.0, 581.72, 680.89, 52.76, 1.01, 332.8}}) {
+    const MapPoint p = bench_->solve({T_out, n_out, c.oil_C, PowerFlow::Motor});
+    const MapPoint p50 = bench_->solve({50.0, n_out, c.oil_C, PowerFlow::Motor});
+    std::printf("[ hand anchors, %g degC ] mesh %.2f / %.2f W (hand %.2f / %.2f), seals %.3f W (182.08), bearings %.2f W "
+                "(M_0 %.1f; at 50 N m %.2f), churning %.2f W\n",
+                c.oil_C, sum_of(p, "loss_mesh_stage1"), sum_of(p, "loss_mesh_stage2"), c.mesh1, c.mesh2, sum_of(p, "loss_seal_"),
+                sum_of(p, "loss_bearing_"), c.m0_sum, sum_of(p50, "loss_bearing_"), sum_of(p, "loss_churning"));
+    EXPECT_NEAR(sum_of(p, "loss_mesh_stage1") / c.mesh1, 1.0, 3e-3) << c.oil_C;
+    EXPECT_NEAR(sum_of(p, "loss_mesh_stage2") / c.mesh2, 1.0, 3e-3) << c.oil_C;
+    EXPECT_NEAR(sum_of(p, "loss_seal_"), 182.08, 0.02) << c.oil_C;
+    EXPECT_NEAR(sum_of(p, "loss_bearing_B01"), c.grease_input, 0.01) << c.oil_C;
+    EXPECT_NEAR(sum_of(p, "loss_bearing_B02"), c.grease_input, 0.01) << c.oil_C;
+    EXPECT_NEAR(sum_of(p, "loss_bearing_B33"), c.b33, 0.01) << c.oil_C;
+    EXPECT_GT(sum_of(p, "loss_bearing_"), c.m0_sum) << c.oil_C;
+    EXPECT_GT(sum_of(p50, "loss_bearing_"), c.m0_sum - 0.1) << c.oil_C;
+    EXPECT_LT(sum_of(p50, "loss_bearing_"), 1.03 * c.m0_sum) << c.oil_C;
+    EXPECT_GT(sum_of(p, "loss_churning"), 0.0) << c.oil_C;
+    EXPECT_LT(sum_of(p, "loss_churning"), 282.0) << c.oil_C;
+  }
+}
+
 TEST_F(Erad2450Bench, RegressionOfThe40CMotorMap) {
-  // Values recorded from this model after checking them against the sanity tests above (2026-12-12). The model is
+  // A change detector, not a check of the physics (LossClassesAgainstHandValuesAtTwoOperatingPoints is that): values
+  // recorded from this model after checking them against the sanity tests above (2026-12-12). The model is
   // deterministic; the tolerance 0.05 % covers solver tolerance (Newton converges to 1e-10) and platform rounding,
   // and any change of physics or data beyond it must be a deliberate update of these numbers.
   const std::map<std::pair<double, double>, double> expected{
