@@ -50,7 +50,9 @@ analysis::MeasuredMap synthetic_measurement(gearbox::GearboxBench& bench, const 
     analysis::MeasuredPoint mp;
     mp.op = ops[i];
     mp.loss_W = std::max(measured, 1e-3 * truth);
-    mp.sigma_W = o.noise.sigma_W(truth, w_in, w_out);
+    // sigma from the measured loss, as the command line derives it for a measured map without a sigma column
+    // (models/cli/diagnose_command.cpp apply_noise_model): the tests see what users see.
+    mp.sigma_W = o.noise.sigma_W(mp.loss_W, w_in, w_out);
     mp.line = line++;
     m.points.push_back(mp);
   }
