@@ -300,9 +300,9 @@ void expect_hand_solution(const Trajectories& tight, const Case& c) {
     }
 }
 
-// The tight run: 10 x below the tightest draw. (rtol 1e-10 is out of reach for First: IDAS's error test fails at
-// t = 0 on the algebraic sine output, whose start derivative IDACalcIC leaves at 0; docs/validation.md.)
-constexpr double kTightRtol = 1e-9;
+// The tight run: 100 x below the tightest draw. (First starts at this rtol only through the solver's error-test
+// retry at t = 0: IDACalcIC leaves the algebraic sine output's start derivative at 0; docs/validation.md.)
+constexpr double kTightRtol = 1e-10;
 
 TEST(EventProperties, RandomGridsStopTimesAndTolerancesKeepTheReferenceModesAndStates) {
   const std::vector<Case> cases = all_cases();
@@ -335,6 +335,18 @@ TEST(EventProperties, FrictionRunsAtItsOwnInterval) {
   ExampleTable t;
   ASSERT_NO_THROW(t = run_example("Friction", o));
   EXPECT_NEAR(t.rows.back()[0], 3.0, 1e-12);
+}
+
+// First at rtol 1e-10 / 1e-11 (atol 1e-2 rtol): the error test failed at t = 0 down to IDAS's minimum step on the
+// algebraic sine output (IDACalcIC leaves its start derivative at 0); the solver retries that first interval with
+// the algebraic unknowns out of the error test.
+TEST(EventProperties, FirstStartsAtVeryTightTolerances) {
+  for (double rtol : {1e-10, 1e-11}) {
+    ExampleTable t;
+    ASSERT_NO_THROW(t = run_example_at("First", TransientSolver::grid(0.0, 1.0, 0.0005), rtol, rtol * 1e-2)) << rtol;
+    EXPECT_EQ(t.stats.algebraic_test_relaxations, 1) << rtol;
+    EXPECT_NEAR(t.rows.back()[0], 1.0, 1e-12);
+  }
 }
 
 }  // namespace
