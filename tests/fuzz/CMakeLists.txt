@@ -15,7 +15,10 @@ set(EDRIVE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=un
 add_library(edrive_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/lib/csv_table.cpp
   ${PROJECT_SOURCE_DIR}/models/gearbox/json_reader.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/spelling.cpp
   ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_spec.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_consistency.cpp
+  ${PROJECT_SOURCE_DIR}/components/losses/helical_gear_geometry.cpp
   ${PROJECT_SOURCE_DIR}/models/analysis/operating_point.cpp
   ${PROJECT_SOURCE_DIR}/models/vehicle/drive_cycle.cpp
   ${PROJECT_SOURCE_DIR}/models/thermal/bench_run.cpp
@@ -34,9 +37,9 @@ find_package(SuiteSparseKLU REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(EDRIVE_FUZZ_MODEL_SOURCES
   lib/component.cpp lib/implicit_heat_sink.cpp lib/model.cpp lib/parameter_set.cpp lib/registry.cpp lib/sparse_pattern.cpp
-  lib/system.cpp
+  lib/system.cpp lib/warning_log.cpp
   components/losses/bearing_schaeffler.cpp components/losses/churning_changenet.cpp components/losses/churning_iso_tr14179.cpp
-  components/losses/gear_pair.cpp components/losses/helical_gear_geometry.cpp components/losses/seal_iso_tr14179.cpp
+  components/losses/gear_pair.cpp components/losses/seal_iso_tr14179.cpp
   components/losses/shaft_statics.cpp components/losses/spin_loss_effects.cpp components/lubricant/lubricant.cpp
   components/rotary/inertia.cpp components/signal/constant.cpp
   models/gearbox/gearbox_builder.cpp)
