@@ -7,6 +7,8 @@
 // blocks dF/dy + cj dF/dy' and for dF/dp). See docs/architecture.md for a worked example.
 #pragma once
 
+#include <algorithm>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -74,10 +76,11 @@ struct ModeInfo {
 struct ComponentLayout {
   std::vector<int> col_of_slot;  // global unknown index per local slot
   std::vector<double> factor_of_slot;  // slot value = factor * y[col] (kinematic clusters; 1 elsewhere)
-  std::vector<int> row_of_local;  // global equation index per local row
+  std::vector<int> row_of_local;  // global equation index per local row; -1 if eliminated (an implicit sink's port)
   int param_base = 0;
   int mode_base = 0;
-  std::vector<int> jac_pos;  // CSC data index per (local row, local slot), row-major; -1 if outside
+  std::vector<int> jac_pos;  // CSC data index per (local row, local slot), row-major; -1 if outside the pattern
+  std::vector<int> param_of_slot;  // parameter a slot reads instead of an unknown (col_of_slot -1), else -1
 };
 
 // Context a component is constructed in: its model and full hierarchical name.
@@ -216,6 +219,28 @@ class Component {
   ComponentLayout layout_;
 };
 
+namespace detail {
+// Buffer of dual numbers for one evaluation, on the stack up to kStackSize (the heap above): the evaluation keeps
+// no state in the component, so a const component is read-only during a run.
+template <class D>
+class DualBuffer {
+ public:
+  explicit DualBuffer(int n) : data_(n <= kStackSize ? reinterpret_cast<D*>(stack_) : heap_data(n)) {}
+  D& operator[](int i) { return data_[i]; }
+  D* data() { return data_; }
+
+ private:
+  static constexpr int kStackSize = 48;
+  D* heap_data(int n) {
+    heap_.resize(static_cast<std::size_t>(n));
+    return heap_.data();
+  }
+  alignas(D) unsigned char stack_[kStackSize * sizeof(D)];
+  std::vector<D> heap_;
+  D* data_;
+};
+}  // namespace detail
+
 // CRTP base that turns the templated residual into the virtual evaluation interface.
 template <class Derived>
 class Element : public Component {
@@ -230,38 +255,14 @@ class Element : public Component {
     static_cast<const Derived*>(this)->residual(v, res);
   }
 
+  // Right-sized duals: one pass of SmallDual covers a component of up to 4 slots, larger ones take passes of
+  // LargeDual (8 slots each).
   void local_jacobian(double t, const double* y, const double* yp, const double* p, const int* modes, double cy,
                       double cyp, double* out) const override {
-    constexpr int kN = static_cast<int>(kDualDirections);
-    const int ns = num_slots();
-    const int nr = num_rows();
-    const int np = num_parameters();
-    ad_y_.assign(static_cast<std::size_t>(ns), ADScalar{});
-    ad_yp_.assign(static_cast<std::size_t>(ns), ADScalar{});
-    ad_p_.assign(static_cast<std::size_t>(np), ADScalar{});
-    ad_r_.assign(static_cast<std::size_t>(nr), ADScalar{});
-    for (int s = 0; s < ns; ++s) {
-      ad_y_[s] = ADScalar(y[s]);
-      ad_yp_[s] = ADScalar(yp[s]);
-    }
-    for (int j = 0; j < np; ++j) ad_p_[j] = ADScalar(p[j]);
-    for (int c = 0; c < ns; c += kN) {
-      const int m = std::min(kN, ns - c);
-      for (int k = 0; k < m; ++k) {
-        ad_y_[c + k].d[k] = cy;
-        ad_yp_[c + k].d[k] = cyp;
-      }
-      for (auto& ri : ad_r_) ri = ADScalar{};
-      LocalView<ADScalar> v{t, ad_y_.data(), ad_yp_.data(), ad_p_.data(), modes};
-      LocalResidual<ADScalar> res{ad_r_.data(), ad_y_.data()};
-      static_cast<const Derived*>(this)->residual(v, res);
-      for (int i = 0; i < nr; ++i)
-        for (int k = 0; k < m; ++k) out[i * ns + c + k] = ad_r_[i].d[k];
-      for (int k = 0; k < m; ++k) {
-        ad_y_[c + k].d[k] = 0.0;
-        ad_yp_[c + k].d[k] = 0.0;
-      }
-    }
+    if (num_slots() <= static_cast<int>(kSmallDualDirections))
+      jacobian_passes<SmallDual>(t, y, yp, p, modes, cy, cyp, out);
+    else
+      jacobian_passes<LargeDual>(t, y, yp, p, modes, cy, cyp, out);
   }
 
   void local_param_derivative(double t, const double* y, const double* yp, const double* p, const int* modes,
@@ -269,25 +270,53 @@ class Element : public Component {
     const int ns = num_slots();
     const int nr = num_rows();
     const int np = num_parameters();
-    ad_y_.assign(static_cast<std::size_t>(ns), ADScalar{});
-    ad_yp_.assign(static_cast<std::size_t>(ns), ADScalar{});
-    ad_p_.assign(static_cast<std::size_t>(np), ADScalar{});
-    ad_r_.assign(static_cast<std::size_t>(nr), ADScalar{});
+    detail::DualBuffer<SmallDual> ad_y(ns), ad_yp(ns), ad_p(np), ad_r(nr);
     for (int s = 0; s < ns; ++s) {
-      ad_y_[s] = ADScalar(y[s]);
-      ad_yp_[s] = ADScalar(yp[s]);
+      new (&ad_y[s]) SmallDual(y[s]);
+      new (&ad_yp[s]) SmallDual(yp[s]);
     }
-    for (int j = 0; j < np; ++j) ad_p_[j] = ADScalar(p[j]);
-    ad_p_[param_local].d[0] = 1.0;
-    LocalView<ADScalar> v{t, ad_y_.data(), ad_yp_.data(), ad_p_.data(), modes};
-    LocalResidual<ADScalar> res{ad_r_.data(), ad_y_.data()};
+    for (int j = 0; j < np; ++j) new (&ad_p[j]) SmallDual(p[j]);
+    for (int i = 0; i < nr; ++i) new (&ad_r[i]) SmallDual();
+    ad_p[param_local].d[0] = 1.0;
+    LocalView<SmallDual> v{t, ad_y.data(), ad_yp.data(), ad_p.data(), modes};
+    LocalResidual<SmallDual> res{ad_r.data(), ad_y.data()};
     static_cast<const Derived*>(this)->residual(v, res);
-    for (int i = 0; i < nr; ++i) out[i] = ad_r_[i].d[0];
+    for (int i = 0; i < nr; ++i) out[i] = ad_r[i].d[0];
   }
 
  private:
-  // Scratch for the dual evaluation (the model evaluates components one at a time).
-  mutable std::vector<ADScalar> ad_y_, ad_yp_, ad_p_, ad_r_;
+  // Dense local Jacobian in passes of D::directions slots: seed y by cy and y' by cyp, evaluate, read off.
+  template <class D>
+  void jacobian_passes(double t, const double* y, const double* yp, const double* p, const int* modes, double cy,
+                       double cyp, double* out) const {
+    constexpr int kN = static_cast<int>(D::directions);
+    const int ns = num_slots();
+    const int nr = num_rows();
+    const int np = num_parameters();
+    detail::DualBuffer<D> ad_y(ns), ad_yp(ns), ad_p(np), ad_r(nr);
+    for (int s = 0; s < ns; ++s) {
+      new (&ad_y[s]) D(y[s]);
+      new (&ad_yp[s]) D(yp[s]);
+    }
+    for (int j = 0; j < np; ++j) new (&ad_p[j]) D(p[j]);
+    for (int c = 0; c < ns; c += kN) {
+      const int m = std::min(kN, ns - c);
+      for (int k = 0; k < m; ++k) {
+        ad_y[c + k].d[k] = cy;
+        ad_yp[c + k].d[k] = cyp;
+      }
+      for (int i = 0; i < nr; ++i) new (&ad_r[i]) D();
+      LocalView<D> v{t, ad_y.data(), ad_yp.data(), ad_p.data(), modes};
+      LocalResidual<D> res{ad_r.data(), ad_y.data()};
+      static_cast<const Derived*>(this)->residual(v, res);
+      for (int i = 0; i < nr; ++i)
+        for (int k = 0; k < m; ++k) out[i * ns + c + k] = ad_r[i].d[k];
+      for (int k = 0; k < m; ++k) {
+        ad_y[c + k].d[k] = 0.0;
+        ad_yp[c + k].d[k] = 0.0;
+      }
+    }
+  }
 };
 
 }  // namespace edrive

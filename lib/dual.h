@@ -11,6 +11,7 @@ namespace edrive {
 
 template <std::size_t N>
 struct Dual {
+  static constexpr std::size_t directions = N;
   double v = 0.0;
   std::array<double, N> d{};
 
@@ -127,8 +128,12 @@ template <std::size_t N> inline bool isfinite(const Dual<N>& x) {
 inline double value_of(double x) { return x; }
 template <std::size_t N> inline double value_of(const Dual<N>& x) { return x.v; }
 
-// The dual type the framework evaluates residuals on.
-inline constexpr std::size_t kDualDirections = 8;
-using ADScalar = Dual<kDualDirections>;
+// The dual types the framework evaluates residuals on (lib/component.h, Element): a component with at most
+// kSmallDualDirections local slots takes one pass of the small dual; a larger one passes of the large dual, so
+// a two-slot damper does not carry eight derivative directions (docs/performance.md).
+inline constexpr std::size_t kSmallDualDirections = 4;
+inline constexpr std::size_t kLargeDualDirections = 8;
+using SmallDual = Dual<kSmallDualDirections>;
+using LargeDual = Dual<kLargeDualDirections>;
 
 }  // namespace edrive

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <random>
 #include <set>
 
@@ -9,7 +10,6 @@
 #include <fmt/format.h>
 
 #include "lib/error.h"
-#include "lib/implicit_heat_sink.h"
 
 namespace edrive {
 
@@ -179,22 +179,25 @@ int Model::index_of(const std::string& unknown_name) const {
   return it->second;
 }
 
-void Model::create_implicit_heat_sinks() {
+// An unconnected optional heat port dissipates into a fixed temperature (Modelica's useHeatPort = false). Rather
+// than a sink component with two unknowns (T = T_sink, Q_flow = the heat), the port reads the temperature as a
+// parameter and its flow row is dropped; the heat stays available by name (eliminated_values).
+void Model::eliminate_implicit_heat_sinks() {
   std::vector<int> set_size(port_table_.size(), 0);
   for (int g = 0; g < static_cast<int>(port_table_.size()); ++g) ++set_size[static_cast<std::size_t>(uf_find(uf_parent_, g))];
-  const std::size_t n_before = port_table_.size();
-  for (std::size_t g = 0; g < n_before; ++g) {
-    auto [c, i] = port_table_[g];
-    const PortInfo p = c->port(i);
+  sink_of_port_.assign(port_table_.size(), -1);
+  sinks_.clear();
+  eliminated_.clear();
+  for (std::size_t g = 0; g < port_table_.size(); ++g) {
+    const auto [c, i] = port_table_[g];
+    const PortInfo& p = c->port(i);
     if (!p.optional || set_size[static_cast<std::size_t>(uf_find(uf_parent_, static_cast<int>(g)))] != 1) continue;
-    auto sink_ptr = std::make_unique<ImplicitHeatSink>(ComponentContext{this, c->name() + "." + p.name + "_sink"}, p.default_across);
-    auto& sink = static_cast<ImplicitHeatSink&>(adopt(std::move(sink_ptr)));
-    ThermalPort hp;
-    hp.owner = c;
-    hp.index = i;
-    hp.slot = p.slot;
-    hp.row = p.row;
-    union_ports(static_cast<int>(g), sink.port.owner->port(sink.port.index).global_id);
+    const std::string sink = c->name() + "." + p.name + "_sink";
+    const int param = params_.add({sink + ".T", "K", Range::positive(), "temperature the heat is dissipated at"}, p.default_across);
+    sink_of_port_[g] = static_cast<int>(sinks_.size());
+    sinks_.push_back({c, i, param});
+    eliminated_.push_back({sink + ".port.T", "K", 300.0, p.default_across, false});
+    eliminated_.push_back({sink + ".Q_flow", "W", 100.0, 0.0, false});
   }
 }
 
@@ -229,6 +232,7 @@ void Model::build_nodes_and_indices() {
     L.col_of_slot.assign(static_cast<std::size_t>(c.num_slots()), -1);
     L.factor_of_slot.assign(static_cast<std::size_t>(c.num_slots()), 1.0);
     L.row_of_local.assign(static_cast<std::size_t>(c.num_rows()), -1);
+    L.param_of_slot.assign(static_cast<std::size_t>(c.num_slots()), -1);
     L.param_base = c.num_parameters() > 0 ? c.param_base() : 0;
     L.mode_base = static_cast<int>(modes_.size());
     for (const auto& m : c.modes()) modes_.push_back(m.initial);
@@ -244,6 +248,10 @@ void Model::build_nodes_and_indices() {
         unknowns_.push_back({c.name() + "." + v.name, v.unit, v.nominal, v.start, v.kind == VarKind::Differential});
       } else if (si.kind == SlotKind::PortAcross) {
         const PortInfo& p = c.port(si.index);
+        if (const int k = sink_of_port_[static_cast<std::size_t>(p.global_id)]; k >= 0) {
+          L.param_of_slot[static_cast<std::size_t>(s)] = sinks_[static_cast<std::size_t>(k)].param;
+          continue;
+        }
         const auto [root, f_root] = kin_find(p.global_id);
         const int named = named_port[static_cast<std::size_t>(root)];
         const double factor = f_root / kin_find(named).second;  // slot value = factor * unknown
@@ -281,6 +289,7 @@ void Model::build_nodes_and_indices() {
       const RowInfo& ri = c.rows()[static_cast<std::size_t>(r)];
       if (ri.kind == RowKind::PortFlow) {
         const PortInfo& p = c.port(ri.index);
+        if (sink_of_port_[static_cast<std::size_t>(p.global_id)] >= 0) continue;  // the heat leaves the system
         const int root = uf_find(uf_parent_, p.global_id);
         auto& row = node_row[static_cast<std::size_t>(root)];
         if (row < 0) {
@@ -316,90 +325,142 @@ void Model::build_nodes_and_indices() {
   for (int i = 0; i < static_cast<int>(unknowns_.size()); ++i) unknown_by_name_.emplace(unknowns_[static_cast<std::size_t>(i)].name, i);
 }
 
+// Which local Jacobian entries (row-major, row * slots + slot) a component's residual produces, and which of them
+// through y'. Probed in every combination of the component's modes (at most 64).
+struct Model::LocalStructure {
+  std::vector<char> structural;  // non-zero (or non-finite) at the matching probes: for the structural check
+  std::vector<char> derivative;  // through y' at those probes: the differential/algebraic classification
+  std::vector<char> jacobian;    // non-zero at any probe: the Jacobian pattern
+};
+
+namespace {
+// Calls visit(modes) for every combination of the modes' values (odometer order), at most 64.
+template <class Visit>
+void for_each_mode_combination(const std::vector<ModeInfo>& declared, Visit visit) {
+  std::vector<int> modes;
+  for (const auto& m : declared) modes.push_back(m.min);
+  for (int combos = 0; combos < 64; ++combos) {
+    visit(modes);
+    std::size_t k = 0;
+    for (; k < modes.size(); ++k) {
+      if (modes[k] < declared[k].max) { ++modes[k]; break; }
+      modes[k] = declared[k].min;
+    }
+    if (k == modes.size()) return;
+  }
+}
+}  // namespace
+
 void Model::build_patterns() {
   const int n_rows = static_cast<int>(equations_.size());
   const int n_cols = static_cast<int>(unknowns_.size());
-  // Jacobian pattern: every component's dense local block (covers every mode) plus the diagonal.
-  std::vector<std::pair<int, int>> entries;
-  for (const auto& cp : components_) {
-    const ComponentLayout& L = cp->layout();
-    for (int r : L.row_of_local)
-      for (int col : L.col_of_slot) entries.emplace_back(r, col);
+  // The matching probes: random states around the start values (the structural check's sequence, seed 12345);
+  // the pattern probes add the start state itself (speeds at rest: branches at zero) and states on both sides of
+  // it (sign-dependent branches such as max(u, 0)), seed 54321.
+  std::mt19937_64 rng(12345), rng_pattern(54321);
+  std::vector<std::pair<int, int>> structural, entries;
+  std::vector<char> uses_derivative(static_cast<std::size_t>(n_cols), 0);
+  for (auto& cp : components_) {
+    const Component& c = *cp;
+    ComponentLayout& L = cp->layout();
+    const LocalStructure ls = probe_local_structure(c, rng, rng_pattern);
+    const int ns = c.num_slots();
+    for (int i = 0; i < c.num_rows(); ++i) {
+      const int row = L.row_of_local[static_cast<std::size_t>(i)];
+      for (int s = 0; s < ns; ++s) {
+        const std::size_t k = static_cast<std::size_t>(i * ns + s);
+        const int col = L.col_of_slot[static_cast<std::size_t>(s)];
+        if (row < 0 || col < 0) continue;
+        if (ls.structural[k]) structural.emplace_back(row, col);
+        if (ls.derivative[k]) uses_derivative[static_cast<std::size_t>(col)] = 1;
+        if (ls.jacobian[k]) entries.emplace_back(row, col);
+      }
+    }
+    check_declared_kinds(c, ls.derivative);
   }
+  for (int col = 0; col < n_cols; ++col) unknowns_[static_cast<std::size_t>(col)].differential = uses_derivative[static_cast<std::size_t>(col)] != 0;
+  structural_ = SparsePattern::from_entries(n_rows, n_cols, structural);
+  // Jacobian pattern: the structural non-zeros of every mode, plus the diagonal (KLU's pivots).
   for (int i = 0; i < std::min(n_rows, n_cols); ++i) entries.emplace_back(i, i);
   pattern_ = SparsePattern::from_entries(n_rows, n_cols, entries);
   for (auto& cp : components_) {
     ComponentLayout& L = cp->layout();
-    L.jac_pos.assign(L.row_of_local.size() * L.col_of_slot.size(), -1);
+    const std::size_t ns = L.col_of_slot.size();
+    L.jac_pos.assign(L.row_of_local.size() * ns, -1);
     for (std::size_t i = 0; i < L.row_of_local.size(); ++i)
-      for (std::size_t s = 0; s < L.col_of_slot.size(); ++s)
-        L.jac_pos[i * L.col_of_slot.size() + s] = static_cast<int>(pattern_.find(L.row_of_local[i], L.col_of_slot[s]));
+      for (std::size_t s = 0; s < ns; ++s)
+        if (L.row_of_local[i] >= 0 && L.col_of_slot[s] >= 0)
+          L.jac_pos[i * ns + s] = static_cast<int>(pattern_.find(L.row_of_local[i], L.col_of_slot[s]));
   }
+}
 
-  // Structural pattern and differential/algebraic classification: probe each component's residual at
-  // random states around its start values, in every combination of its modes.
-  std::mt19937_64 rng(12345);
+double Model::slot_start(const Component& c, int s) const {
+  const ComponentLayout& L = c.layout();
+  const int col = L.col_of_slot[static_cast<std::size_t>(s)];
+  return col >= 0 ? unknowns_[static_cast<std::size_t>(col)].start : params_.value(L.param_of_slot[static_cast<std::size_t>(s)]);
+}
+
+double Model::slot_nominal(const Component& c, int s) const {
+  const int col = c.layout().col_of_slot[static_cast<std::size_t>(s)];
+  return col >= 0 ? unknowns_[static_cast<std::size_t>(col)].nominal : 0.0;  // a parameter slot stays at its value
+}
+
+Model::LocalStructure Model::probe_local_structure(const Component& c, std::mt19937_64& rng, std::mt19937_64& rng_pattern) const {
+  const int ns = c.num_slots();
+  const int nr = c.num_rows();
+  const std::size_t n = static_cast<std::size_t>(ns * nr);
+  LocalStructure out{std::vector<char>(n, 0), std::vector<char>(n, 0), std::vector<char>(n, 0)};
   std::uniform_real_distribution<double> u(0.3, 1.3);
-  std::vector<std::pair<int, int>> structural;
-  std::vector<char> uses_derivative(static_cast<std::size_t>(n_cols), 0);
-  for (const auto& cp : components_) {
-    const Component& c = *cp;
-    const ComponentLayout& L = c.layout();
-    const int ns = c.num_slots();
-    const int nr = c.num_rows();
-    std::vector<double> ly(static_cast<std::size_t>(ns)), lyp(static_cast<std::size_t>(ns));
-    std::vector<double> jy(static_cast<std::size_t>(ns * nr)), jyp(static_cast<std::size_t>(ns * nr));
-    std::vector<int> lmodes;
-    for (const auto& m : c.modes()) lmodes.push_back(m.min);
-    const double* lp = params_.data() + L.param_base;
-    std::vector<char> seen(static_cast<std::size_t>(ns * nr), 0), seen_d(static_cast<std::size_t>(ns * nr), 0);
-    int combos = 0;
-    while (true) {
-      for (int probe = 0; probe < 2; ++probe) {
-        for (int s = 0; s < ns; ++s) {
-          const UnknownInfo& uk = unknowns_[static_cast<std::size_t>(L.col_of_slot[static_cast<std::size_t>(s)])];
-          ly[static_cast<std::size_t>(s)] = uk.start + uk.nominal * u(rng);
-          lyp[static_cast<std::size_t>(s)] = uk.nominal * u(rng);
-        }
-        c.local_jacobian(0.5, ly.data(), lyp.data(), lp, lmodes.data(), 1.0, 0.0, jy.data());
-        c.local_jacobian(0.5, ly.data(), lyp.data(), lp, lmodes.data(), 0.0, 1.0, jyp.data());
-        for (std::size_t k = 0; k < jy.size(); ++k) {
-          if (jy[k] != 0.0 || !std::isfinite(jy[k])) seen[k] = 1;
-          if (jyp[k] != 0.0 || !std::isfinite(jyp[k])) { seen[k] = 1; seen_d[k] = 1; }
-        }
-      }
-      // Next mode combination (odometer); at most 64 per component.
-      std::size_t k = 0;
-      for (; k < lmodes.size(); ++k) {
-        if (lmodes[k] < c.modes()[k].max) { ++lmodes[k]; break; }
-        lmodes[k] = c.modes()[k].min;
-      }
-      if (k == lmodes.size() || ++combos >= 64) break;
-    }
-    for (int i = 0; i < nr; ++i)
+  std::bernoulli_distribution flip(0.5);
+  std::vector<double> ly(static_cast<std::size_t>(ns)), lyp(static_cast<std::size_t>(ns)), jy(n), jyp(n);
+  const double* lp = params_.data() + c.layout().param_base;
+  auto evaluate = [&](const std::vector<int>& modes) {
+    c.local_jacobian(0.5, ly.data(), lyp.data(), lp, modes.data(), 1.0, 0.0, jy.data());
+    c.local_jacobian(0.5, ly.data(), lyp.data(), lp, modes.data(), 0.0, 1.0, jyp.data());
+  };
+  for_each_mode_combination(c.modes(), [&](const std::vector<int>& modes) {
+    for (int probe = 0; probe < 2; ++probe) {
       for (int s = 0; s < ns; ++s) {
-        const std::size_t k = static_cast<std::size_t>(i * ns + s);
-        const int col = L.col_of_slot[static_cast<std::size_t>(s)];
-        if (seen[k]) structural.emplace_back(L.row_of_local[static_cast<std::size_t>(i)], col);
-        if (seen_d[k]) uses_derivative[static_cast<std::size_t>(col)] = 1;
+        ly[static_cast<std::size_t>(s)] = slot_start(c, s) + slot_nominal(c, s) * u(rng);
+        lyp[static_cast<std::size_t>(s)] = slot_nominal(c, s) * u(rng);
       }
-    // A component that declares an unknown algebraic but uses its derivative has a bug: say so.
-    for (int s = 0; s < ns; ++s) {
-      const SlotInfo& si = c.slots()[static_cast<std::size_t>(s)];
-      if (si.kind != SlotKind::OwnVariable) continue;
-      const VariableInfo& v = c.variables()[static_cast<std::size_t>(si.index)];
-      const int col = L.col_of_slot[static_cast<std::size_t>(s)];
-      bool own_uses = false;
-      for (int i = 0; i < nr; ++i) own_uses = own_uses || seen_d[static_cast<std::size_t>(i * ns + s)];
-      if (v.kind == VarKind::Algebraic && own_uses) {
-        throw ModelError(fmt::format("component '{}' ({}): variable '{}' is declared algebraic but its residual uses its "
-                                     "time derivative", c.name(), c.type_name(), v.name));
+      evaluate(modes);
+      for (std::size_t k = 0; k < n; ++k) {
+        const bool y_dep = jy[k] != 0.0 || !std::isfinite(jy[k]);
+        const bool yp_dep = jyp[k] != 0.0 || !std::isfinite(jyp[k]);
+        if (y_dep || yp_dep) out.structural[k] = out.jacobian[k] = 1;
+        if (yp_dep) out.derivative[k] = 1;
       }
-      (void)col;
+    }
+    for (int probe = 0; probe < 3; ++probe) {
+      for (int s = 0; s < ns; ++s) {
+        const double sign = flip(rng_pattern) ? -1.0 : 1.0;
+        const double offset = probe == 0 ? 0.0 : sign * slot_nominal(c, s) * u(rng_pattern);
+        ly[static_cast<std::size_t>(s)] = slot_start(c, s) + offset;
+        lyp[static_cast<std::size_t>(s)] = probe == 0 ? 0.0 : -sign * slot_nominal(c, s) * u(rng_pattern);
+      }
+      evaluate(modes);
+      for (std::size_t k = 0; k < n; ++k)
+        if ((jy[k] != 0.0 && std::isfinite(jy[k])) || (jyp[k] != 0.0 && std::isfinite(jyp[k]))) out.jacobian[k] = 1;
+    }
+  });
+  return out;
+}
+
+// A component that declares an unknown algebraic but uses its derivative has a bug: say so.
+void Model::check_declared_kinds(const Component& c, const std::vector<char>& derivative) const {
+  const int ns = c.num_slots();
+  for (int s = 0; s < ns; ++s) {
+    const SlotInfo& si = c.slots()[static_cast<std::size_t>(s)];
+    if (si.kind != SlotKind::OwnVariable) continue;
+    const VariableInfo& v = c.variables()[static_cast<std::size_t>(si.index)];
+    bool own_uses = false;
+    for (int i = 0; i < c.num_rows(); ++i) own_uses = own_uses || derivative[static_cast<std::size_t>(i * ns + s)];
+    if (v.kind == VarKind::Algebraic && own_uses) {
+      throw ModelError(fmt::format("component '{}' ({}): variable '{}' is declared algebraic but its residual uses its "
+                                   "time derivative", c.name(), c.type_name(), v.name));
     }
   }
-  for (int col = 0; col < n_cols; ++col) unknowns_[static_cast<std::size_t>(col)].differential = uses_derivative[static_cast<std::size_t>(col)] != 0;
-  structural_ = SparsePattern::from_entries(n_rows, n_cols, structural);
 }
 
 void Model::check_structure() const {
@@ -448,7 +509,7 @@ void Model::assemble_unchecked() { assemble_impl(false); }
 
 void Model::assemble_impl(bool check) {
   require_not_assembled("assemble again");
-  create_implicit_heat_sinks();
+  eliminate_implicit_heat_sinks();
   build_nodes_and_indices();
   build_patterns();
   if (check) check_structure();
@@ -490,11 +551,11 @@ std::vector<double> Model::differential_ids() const {
 }
 
 void Model::gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const {
-  const auto& cols = c.layout().col_of_slot;
-  const auto& f = c.layout().factor_of_slot;
-  for (std::size_t s = 0; s < cols.size(); ++s) {
-    ly[s] = f[s] * y[cols[s]];
-    lyp[s] = f[s] * yp[cols[s]];
+  const ComponentLayout& L = c.layout();
+  for (std::size_t s = 0; s < L.col_of_slot.size(); ++s) {
+    const int col = L.col_of_slot[s];
+    ly[s] = col >= 0 ? L.factor_of_slot[s] * y[col] : params_.value(L.param_of_slot[s]);
+    lyp[s] = col >= 0 ? L.factor_of_slot[s] * yp[col] : 0.0;
   }
 }
 
@@ -502,25 +563,35 @@ void Model::build_flat_layout() {
   flat_.clear();
   flat_cols_.clear();
   flat_rows_.clear();
-  flat_jac_pos_.clear();
+  flat_jac_.clear();
+  flat_fixed_.clear();
   flat_factors_.clear();
   for (const auto& cp : components_) {
     const ComponentLayout& L = cp->layout();
-    flat_.push_back({cp.get(), static_cast<int>(flat_cols_.size()), static_cast<int>(L.col_of_slot.size()),
-                     static_cast<int>(flat_rows_.size()), static_cast<int>(L.row_of_local.size()),
-                     static_cast<int>(flat_jac_pos_.size()), L.param_base, L.mode_base});
-    flat_cols_.insert(flat_cols_.end(), L.col_of_slot.begin(), L.col_of_slot.end());
-    flat_factors_.insert(flat_factors_.end(), L.factor_of_slot.begin(), L.factor_of_slot.end());
+    const int jac_begin = static_cast<int>(flat_jac_.size());
+    const int fixed_begin = static_cast<int>(flat_fixed_.size());
+    const std::size_t ns = L.col_of_slot.size();
+    for (std::size_t k = 0; k < L.jac_pos.size(); ++k)
+      if (L.jac_pos[k] >= 0) flat_jac_.push_back({static_cast<int>(k), L.jac_pos[k], L.factor_of_slot[k % ns]});
+    for (std::size_t s = 0; s < ns; ++s)
+      if (L.col_of_slot[s] < 0) flat_fixed_.push_back({static_cast<int>(s), L.param_of_slot[s]});
+    flat_.push_back({cp.get(), static_cast<int>(flat_cols_.size()), static_cast<int>(ns), static_cast<int>(flat_rows_.size()),
+                     static_cast<int>(L.row_of_local.size()), jac_begin, static_cast<int>(flat_jac_.size()) - jac_begin,
+                     L.param_base, L.mode_base, fixed_begin, static_cast<int>(flat_fixed_.size()) - fixed_begin});
+    // A parameter slot gathers y[0] * 0 and is then overwritten (keeps the gather loop free of branches).
+    for (std::size_t s = 0; s < ns; ++s) flat_cols_.push_back(std::max(L.col_of_slot[s], 0));
+    for (std::size_t s = 0; s < ns; ++s) flat_factors_.push_back(L.col_of_slot[s] >= 0 ? L.factor_of_slot[s] : 0.0);
     flat_rows_.insert(flat_rows_.end(), L.row_of_local.begin(), L.row_of_local.end());
-    flat_jac_pos_.insert(flat_jac_pos_.end(), L.jac_pos.begin(), L.jac_pos.end());
   }
   const std::size_t n = equations_.size();
   row_source_ptr_.assign(n + 1, 0);
-  for (int r : flat_rows_) ++row_source_ptr_[static_cast<std::size_t>(r) + 1];
+  for (int r : flat_rows_)
+    if (r >= 0) ++row_source_ptr_[static_cast<std::size_t>(r) + 1];
   for (std::size_t i = 0; i < n; ++i) row_source_ptr_[i + 1] += row_source_ptr_[i];
-  row_source_.assign(flat_rows_.size(), 0);
+  row_source_.assign(static_cast<std::size_t>(row_source_ptr_[n]), 0);
   std::vector<int> next(row_source_ptr_.begin(), row_source_ptr_.end() - 1);
-  for (std::size_t k = 0; k < flat_rows_.size(); ++k) row_source_[static_cast<std::size_t>(next[static_cast<std::size_t>(flat_rows_[k])]++)] = static_cast<int>(k);
+  for (std::size_t k = 0; k < flat_rows_.size(); ++k)
+    if (flat_rows_[k] >= 0) row_source_[static_cast<std::size_t>(next[static_cast<std::size_t>(flat_rows_[k])]++)] = static_cast<int>(k);
   flat_local_r_.assign(flat_rows_.size(), 0.0);
 }
 
@@ -530,6 +601,11 @@ void Model::gather(const FlatComponent& e, const double* y, const double* yp, do
   for (int s = 0; s < e.num_slots; ++s) {
     ly[s] = f[s] * y[col[s]];
     lyp[s] = f[s] * yp[col[s]];
+  }
+  for (int k = e.fixed_begin; k < e.fixed_begin + e.fixed_count; ++k) {
+    const FixedSlot& fs = flat_fixed_[static_cast<std::size_t>(k)];
+    ly[fs.slot] = params_.data()[fs.param];
+    lyp[fs.slot] = 0.0;
   }
 }
 
@@ -562,11 +638,9 @@ void Model::jacobian(double t, const double* y, const double* yp, double cj, dou
     double* lyp = buf + ns;
     double* lj = buf + 2 * ns;
     gather(e, y, yp, ly, lyp);
-    const double* f = flat_factors_.data() + e.slot_begin;
     e.component->local_jacobian(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, 1.0, cj, lj);
-    const int* pos = flat_jac_pos_.data() + e.jac_begin;
-    for (int i = 0; i < e.num_rows; ++i)
-      for (int s = 0; s < ns; ++s) data[pos[i * ns + s]] += f[s] * lj[i * ns + s];
+    const JacobianEntry* entry = flat_jac_.data() + e.jac_begin;
+    for (int k = 0; k < e.jac_count; ++k) data[entry[k].pos] += entry[k].factor * lj[entry[k].local];
   }
 }
 
@@ -584,23 +658,67 @@ void Model::residual_param_derivative(double t, const double* y, const double* y
     gather(c, y, yp, ly, lyp);
     c.local_param_derivative(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base,
                              param - c.param_base(), lr);
-    for (std::size_t i = 0; i < L.row_of_local.size(); ++i) out[L.row_of_local[i]] += lr[i];
+    for (std::size_t i = 0; i < L.row_of_local.size(); ++i)
+      if (L.row_of_local[i] >= 0) out[L.row_of_local[i]] += lr[i];
+  }
+  // An eliminated sink's temperature is a parameter its component reads through a slot: dF/dT_sink is that slot's
+  // column of the component's local Jacobian.
+  for (const ImplicitSink& sink : sinks_) {
+    if (sink.param != param) continue;
+    const Component& c = *sink.owner;
+    const ComponentLayout& L = c.layout();
+    const std::size_t ns = L.col_of_slot.size();
+    double* ly = buf;
+    double* lyp = buf + ns;
+    double* lj = buf + 2 * ns;
+    gather(c, y, yp, ly, lyp);
+    c.local_jacobian(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base, 1.0, 0.0, lj);
+    const auto slot = static_cast<std::size_t>(c.port(sink.port).slot);
+    for (std::size_t i = 0; i < L.row_of_local.size(); ++i)
+      if (L.row_of_local[i] >= 0) out[L.row_of_local[i]] += lj[i * ns + slot];
   }
 }
 
-double Model::flow_into(const detail::PortHandle& port, double t, const double* y, const double* yp) const {
-  const Component& c = *port.owner;
+double Model::flow_at(const Component& c, int port, double t, const double* y, const double* yp) const {
   const ComponentLayout& L = c.layout();
   const std::size_t ns = L.col_of_slot.size();
   double* buf = scratch_.data();
+  if (yp == nullptr) {
+    occasion_yp_.assign(unknowns_.size(), 0.0);
+    yp = occasion_yp_.data();
+  }
   gather(c, y, yp, buf, buf + ns);
   c.local_residual(t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base, buf + 2 * ns);
-  return buf[2 * ns + static_cast<std::size_t>(port.row)];
+  return buf[2 * ns + static_cast<std::size_t>(c.port(port).row)];
+}
+
+double Model::flow_into(const detail::PortHandle& port, double t, const double* y, const double* yp) const {
+  return flow_at(*port.owner, port.index, t, y, yp);
 }
 
 double Model::local_value(const detail::PortHandle& port, const double* y) const {
   const ComponentLayout& L = port.owner->layout();
-  return L.factor_of_slot[static_cast<std::size_t>(port.slot)] * y[L.col_of_slot[static_cast<std::size_t>(port.slot)]];
+  const auto s = static_cast<std::size_t>(port.slot);
+  return L.col_of_slot[s] >= 0 ? L.factor_of_slot[s] * y[L.col_of_slot[s]] : params_.value(L.param_of_slot[s]);
+}
+
+void Model::eliminated_values(double t, const double* y, const double* yp, double* out) const {
+  for (std::size_t k = 0; k < sinks_.size(); ++k) {
+    const ImplicitSink& sink = sinks_[k];
+    out[2 * k] = params_.value(sink.param);
+    out[2 * k + 1] = -flow_at(*sink.owner, sink.port, t, y, yp);  // the heat the component gives off into the sink
+  }
+}
+
+double Model::value_of(const std::string& name, const double* y, const double* yp, double t) const {
+  if (auto it = unknown_by_name_.find(name); it != unknown_by_name_.end()) return y[it->second];
+  for (std::size_t k = 0; k < eliminated_.size(); ++k) {
+    if (eliminated_[k].name != name) continue;
+    std::vector<double> values(eliminated_.size());
+    eliminated_values(t, y, yp, values.data());
+    return values[k];
+  }
+  throw ModelError(fmt::format("model '{}' has no unknown or eliminated variable '{}'", prefix_, name));
 }
 
 void Model::reset_modes() { modes_ = initial_modes_; }

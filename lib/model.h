@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -64,6 +65,16 @@ class Model : public System {
   std::vector<double> start_values() const;
   std::vector<double> differential_ids() const;  // 1.0 differential, 0.0 algebraic (for IDASetId)
 
+  // Variables the assembly eliminated from the DAE, kept under their names for results: the heat flow
+  // `<component>.<port>_sink.Q_flow` and temperature `<component>.<port>_sink.port.T` of every unconnected
+  // optional heat port (Modelica's useHeatPort = false). The port then reads its sink temperature, the parameter
+  // `<component>.<port>_sink.T`, as a constant, and its heat flow leaves the system (docs/architecture.md).
+  const std::vector<UnknownInfo>& eliminated() const { return eliminated_; }
+  // Their values at a state, in the order of eliminated(). y' may be nullptr (zeros: a steady state).
+  void eliminated_values(double t, const double* y, const double* yp, double* out) const;
+  // An unknown's or an eliminated variable's value at a state by name; throws ModelError if neither.
+  double value_of(const std::string& name, const double* y, const double* yp = nullptr, double t = 0.0) const;
+
   // F(t, y, y'). `F` has size(); each component's contributions are added to its rows.
   void residual(double t, const double* y, const double* yp, double* F) const;
   // J = dF/dy + cj dF/dy' into the data array of jacobian_pattern() (fixed for the run).
@@ -106,7 +117,14 @@ class Model : public System {
                               const double* yp = nullptr) const;
   const Component* find_component(const std::string& full_name) const;
 
-  // --- used by System/Component during construction ---
+  // Resolves a port by full name (component.port or alias); throws ModelError if unknown.
+  detail::PortHandle resolve_port(const std::string& full_name) const;
+
+ private:
+  // Construction internals, used by System (add, connect) and Component (ports, rigid and kinematic couplings).
+  friend class System;
+  friend class Subsystem;
+  friend class Component;
   Component& adopt(std::unique_ptr<Component> c);
   Subsystem& adopt_subsystem(std::unique_ptr<Subsystem> s);
   int register_port(Component* owner, int local_index);
@@ -115,16 +133,19 @@ class Model : public System {
   void couple_kinematically(int a, int b, double ratio, const std::string& by);
   void connect_signal(const SignalOutput& out, const SignalInput& in);
   void add_alias(const std::string& full_alias, const detail::PortHandle& port);
-  // Resolves a port by full name (component.port or alias); throws ModelError if unknown.
-  detail::PortHandle resolve_port(const std::string& full_name) const;
   void require_not_assembled(const std::string& what) const;
   bool resolve_port_noexcept_check(const std::string& full) const;
 
- private:
   void assemble_impl(bool check_structure);
-  void create_implicit_heat_sinks();
+  void eliminate_implicit_heat_sinks();
   void build_nodes_and_indices();
   void build_patterns();
+  struct LocalStructure;
+  LocalStructure probe_local_structure(const Component& c, std::mt19937_64& rng, std::mt19937_64& rng_pattern) const;
+  void check_declared_kinds(const Component& c, const std::vector<char>& derivative) const;
+  double slot_start(const Component& c, int slot) const;    // start value of the unknown (or parameter) a slot reads
+  double slot_nominal(const Component& c, int slot) const;  // its nominal; 0 for a parameter slot
+  double flow_at(const Component& c, int port, double t, const double* y, const double* yp) const;
   void check_structure() const;
   void gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const;
   void build_flat_layout();
@@ -134,11 +155,23 @@ class Model : public System {
   // (docs/performance.md "Where the time goes").
   struct FlatComponent {
     const Component* component;
-    int slot_begin, num_slots, row_begin, num_rows, jac_begin, param_base, mode_base;
+    int slot_begin, num_slots, row_begin, num_rows, jac_begin, jac_count, param_base, mode_base;
+    int fixed_begin, fixed_count;  // slots that read a parameter (an eliminated sink's temperature)
+  };
+  // One local Jacobian entry that is in the pattern: local index i * num_slots + s, CSC position, slot factor.
+  struct JacobianEntry {
+    int local, pos;
+    double factor;
+  };
+  // A slot that reads a parameter instead of an unknown.
+  struct FixedSlot {
+    int slot, param;
   };
   void gather(const FlatComponent& e, const double* y, const double* yp, double* ly, double* lyp) const;
   std::vector<FlatComponent> flat_;
-  std::vector<int> flat_cols_, flat_rows_, flat_jac_pos_;
+  std::vector<int> flat_cols_, flat_rows_;
+  std::vector<JacobianEntry> flat_jac_;
+  std::vector<FixedSlot> flat_fixed_;
   std::vector<double> flat_factors_;
   // The residual's assembly transposed: for equation row i, the local rows (indices into flat_local_r_) that add
   // to it, in component order. The components first write all their local residuals, then each row sums its
@@ -170,6 +203,14 @@ class Model : public System {
   std::vector<EquationInfo> equations_;
   std::unordered_map<std::string, int> unknown_by_name_;
   std::unordered_map<std::string, std::pair<int, double>> across_alias_;
+  // The implicit sink of an unconnected optional heat port: the component's port reads parameter `param`.
+  struct ImplicitSink {
+    const Component* owner;
+    int port, param;
+  };
+  std::vector<ImplicitSink> sinks_;
+  std::vector<int> sink_of_port_;  // global port id -> index into sinks_, or -1
+  std::vector<UnknownInfo> eliminated_;
   SparsePattern pattern_;
   SparsePattern structural_;
   std::vector<int> row_match_;

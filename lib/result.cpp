@@ -9,10 +9,12 @@
 
 namespace edrive {
 
-Result::Result(const Model& model) : model_(&model) {
-  for (const auto& u : model.unknowns()) {
-    names_.push_back(u.name);
-    units_.push_back(u.unit);
+Result::Result(const Model& model) : model_(&model), num_unknowns_(static_cast<std::size_t>(model.size())) {
+  for (const auto* list : {&model.unknowns(), &model.eliminated()}) {
+    for (const auto& u : *list) {
+      names_.push_back(u.name);
+      units_.push_back(u.unit);
+    }
   }
 }
 
@@ -21,10 +23,15 @@ void Result::reserve(std::size_t samples) {
   data_.reserve(samples * names_.size());
 }
 
-void Result::append(double t, const double* y) {
+void Result::append(double t, const double* y, const double* yp) {
   times_.push_back(t);
-  data_.insert(data_.end(), y, y + names_.size());
-  if (model_ != nullptr)
+  if (model_ == nullptr) {
+    data_.insert(data_.end(), y, y + names_.size());
+    return;
+  }
+  data_.insert(data_.end(), y, y + num_unknowns_);
+  data_.resize(data_.size() + (names_.size() - num_unknowns_));
+  model_->eliminated_values(t, y, yp, data_.data() + data_.size() - (names_.size() - num_unknowns_));
     model_->count_warning_occasion(Occasion::OutputTime, [t] { return fmt::format("t = {:g} s", t); }, t, y);
 }
 

@@ -20,15 +20,13 @@ namespace {
 // Index helpers for the layout documented in the header (node j = 0..n, shaft i = 1..n).
 struct Layout {
   int n;
-  int size() const { return 4 * n + 3; }
+  int size() const { return 2 * n + 3; }
   static int y() { return 0; }
-  int w(int j) const { return j == 0 ? 1 : 2 + 3 * (j - 1); }  // node speed (column) = node torque balance (row)
-  static int T(int i) { return 2 + 3 * (i - 1) + 1; }           // heat-port temperature = heat-flow balance
-  static int phi(int i) { return 2 + 3 * (i - 1) + 2; }         // deflection = deflection-rate equation
-  int tau() const { return 2 + 3 * n; }                          // Fixed reaction torque = zero-speed equation
-  int Q(int i) const { return 3 + 3 * n + (i - 1); }             // sink heat flow = fixed-temperature equation
-  // Non-zeros of the Jacobian: y 2, w 4 + 7 (n - 1) + 5, T n, phi 3 n, tau 1, Q n.
-  long nnz() const { return 2 + 4 + 7L * (n - 1) + 5 + 5L * n + 1; }
+  int w(int j) const { return j == 0 ? 1 : 2 + 2 * (j - 1); }  // node speed (column) = node torque balance (row)
+  static int phi(int i) { return 2 + 2 * (i - 1) + 1; }         // deflection = deflection-rate equation
+  int tau() const { return 2 + 2 * n; }                          // Fixed reaction torque = zero-speed equation
+  // Non-zeros of the Jacobian: y 2, w 3 + 5 (n - 1) + 4, phi 3 n, tau 1.
+  long nnz() const { return 8L * n + 5; }
 };
 
 struct UserData {
@@ -52,16 +50,14 @@ void residual(const HandCodedChainSpec& s, const Layout& L, int step_on, const d
     const double tau = s.c * y[Layout::phi(i)] + s.d * w_rel;
     F[L.w(i - 1)] -= tau;
     F[L.w(i)] = i < n ? tau + s.J * yp[L.w(i)] : tau - y[L.tau()];  // + inertia J(i+1), or - the Fixed's reaction
-    F[Layout::T(i)] = -(s.d * w_rel) * w_rel + y[L.Q(i)];
     F[Layout::phi(i)] = yp[Layout::phi(i)] - w_rel;
-    F[L.Q(i)] = y[Layout::T(i)] - s.T_sink;
   }
   F[L.tau()] = s.T_stab * yp[L.w(n)] + y[L.w(n)];
 }
 
 // J = dF/dy + cj dF/dy' in CSC, column by column, row indices ascending.
 template <class Index>
-void jacobian(const HandCodedChainSpec& s, const Layout& L, double cj, const double* y, Index* colptr, Index* rowind,
+void jacobian(const HandCodedChainSpec& s, const Layout& L, double cj, const double* /*y: the chain is linear*/, Index* colptr, Index* rowind,
               double* data) {
   const int n = L.n;
   Index k = 0;
@@ -72,7 +68,6 @@ void jacobian(const HandCodedChainSpec& s, const Layout& L, double cj, const dou
     ++k;
   };
   auto next_col = [&]() { colptr[++col] = k; };
-  auto w_rel = [&](int i) { return y[L.w(i)] - y[L.w(i - 1)]; };
   const double d = s.d;
   colptr[0] = 0;
 
@@ -83,25 +78,19 @@ void jacobian(const HandCodedChainSpec& s, const Layout& L, double cj, const dou
   // Column 1: w of node 0.
   put(L.w(0), cj * s.J + d);
   put(L.w(1), -d);
-  put(Layout::T(1), 2.0 * d * w_rel(1));
   put(Layout::phi(1), 1.0);
   next_col();
   for (int i = 1; i <= n; ++i) {
-    // w of node i: rows node i-1, node i, heat i, phi i, [node i+1, heat i+1, phi i+1 | zero-speed row].
+    // w of node i: rows node i-1, node i, phi i, [node i+1, phi i+1 | zero-speed row].
     put(L.w(i - 1), -d);
     put(L.w(i), i < n ? d + cj * s.J + d : d);
-    put(Layout::T(i), -2.0 * d * w_rel(i));
     put(Layout::phi(i), -1.0);
     if (i < n) {
       put(L.w(i + 1), -d);
-      put(Layout::T(i + 1), 2.0 * d * w_rel(i + 1));
       put(Layout::phi(i + 1), 1.0);
     } else {
       put(L.tau(), s.T_stab * cj + 1.0);
     }
-    next_col();
-    // T of shaft i: only its sink's fixed-temperature row.
-    put(L.Q(i), 1.0);
     next_col();
     // phi_rel of shaft i.
     put(L.w(i - 1), -s.c);
@@ -112,11 +101,6 @@ void jacobian(const HandCodedChainSpec& s, const Layout& L, double cj, const dou
   // The Fixed's reaction torque.
   put(L.w(n), -1.0);
   next_col();
-  // Sink heat flows.
-  for (int i = 1; i <= n; ++i) {
-    put(Layout::T(i), 1.0);
-    next_col();
-  }
 }
 
 // IDAS callbacks.
@@ -182,9 +166,7 @@ std::vector<HandCodedUnknown> hand_coded_chain_layout(int n) {
   set(L.w(n), "chain.housing_mount.flange.w", 1.0, true);
   for (int i = 1; i <= n; ++i) {
     const std::string shaft = "chain.shaft" + std::to_string(i);
-    set(Layout::T(i), shaft + ".heat_port_sink.port.T", 300.0, false);
     set(Layout::phi(i), shaft + ".phi_rel", 1e-2, true);
-    set(L.Q(i), shaft + ".heat_port_sink.Q_flow", 100.0, false);
   }
   set(L.tau(), "chain.housing_mount.tau", 10.0, false);
   return out;
@@ -208,7 +190,6 @@ HandCodedChainResult run_hand_coded_chain(const HandCodedChainSpec& spec, const 
   double* y = N_VGetArrayPointer(m.y);
   N_VConst(0.0, m.y);
   N_VConst(0.0, m.yp);
-  for (int i = 1; i <= spec.n; ++i) y[Layout::T(i)] = spec.T_sink;  // heat-port start guess: the sink temperature
   for (int i = 0; i < n; ++i) {
     N_VGetArrayPointer(m.id)[i] = layout[static_cast<std::size_t>(i)].differential ? 1.0 : 0.0;
     N_VGetArrayPointer(m.atol)[i] = spec.atol * layout[static_cast<std::size_t>(i)].nominal;

@@ -12,13 +12,11 @@
 // mount; shaft i = 1..n joins node i-1 to node i):
 //   col/row 0                  : torque.y (step output)          | "torque.y output"
 //   col/row 1                  : w of node 0 (J1)                | torque balance at node 0
-//   col/row 2 + 3(i-1)         : w of node i                     | torque balance at node i
-//   col/row 2 + 3(i-1) + 1     : shaft i heat-port temperature T | heat-flow balance at shaft i's heat port
-//   col/row 2 + 3(i-1) + 2     : shaft i phi_rel                 | shaft i deflection rate
-//   col/row 2 + 3n             : housing_mount.tau               | housing_mount zero speed (T_stab w' + w = 0)
-//   col/row 3 + 3n + (i-1)     : shaft i heat sink Q_flow        | shaft i heat sink fixed temperature
-// (the framework gives every unconnected optional heat port an implicit fixed-temperature sink, so these
-// two algebraic unknowns per shaft are part of the assembled system and therefore of this baseline too).
+//   col/row 2 + 2(i-1)         : w of node i                     | torque balance at node i
+//   col/row 2 + 2(i-1) + 1     : shaft i phi_rel                 | shaft i deflection rate
+//   col/row 2 + 2n             : housing_mount.tau               | housing_mount zero speed (T_stab w' + w = 0)
+// (the spring-dampers' heat ports are unconnected: the framework's assembly eliminates their implicit
+// fixed-temperature sinks, so the dissipated heat is no unknown of the system, nor of this baseline).
 #pragma once
 
 #include <string>
@@ -34,7 +32,6 @@ struct HandCodedChainSpec {
   double torque = 10.0;        // N m, step height (offset 0)
   double t_step = 0.01;        // s
   double T_stab = 1e-3;        // s, Fixed's drift stabilisation time constant
-  double T_sink = 293.15;      // K, implicit heat-sink temperature
   double rtol = 1e-6;          // = TransientOptions default
   double atol = 1e-8;          // per unit of nominal, = TransientOptions default
   long max_steps = 500000;     // per output interval, = TransientOptions default
@@ -49,7 +46,7 @@ struct HandCodedChainResult {
   int events = 0;
 };
 
-// Number of unknowns (= equations): 4 n + 3.
+// Number of unknowns (= equations): 2 n + 3.
 int hand_coded_chain_size(int n);
 // The framework's name, nominal and differential flag of each unknown of the layout above (used once, untimed,
 // to check the baseline really has the framework's layout).

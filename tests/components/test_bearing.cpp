@@ -272,7 +272,7 @@ struct Rig {
     const auto [iw, fw] = m.across("rig.B.flange.w");
     speed = fw * y[static_cast<std::size_t>(iw)];
     tau = y[static_cast<std::size_t>(m.index_of("rig.src.tau"))];
-    heat = y[static_cast<std::size_t>(m.index_of(heat_name))];
+    heat = m.value_of(heat_name, y.data());
   }
   Model m;
   std::vector<double> y;

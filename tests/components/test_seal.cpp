@@ -37,7 +37,7 @@ struct SealRig {
     SteadyStateSolver solver(m);
     y = solver.solve(0.0).y;
   }
-  double value(const std::string& n) const { return y[static_cast<std::size_t>(m.index_of(n))]; }
+  double value(const std::string& n) const { return m.value_of(n, y.data()); }
   double torque(const std::string& seal) const { return value("rig.src_" + seal + ".tau"); }
   double heat(const std::string& seal) const { return value("rig." + seal + ".heat_port_sink.Q_flow"); }
   double speed(const std::string& seal) const {
@@ -128,7 +128,7 @@ TEST(SealIsoTr14179, ConstantIsAParameter) {
   m.assemble();
   SteadyStateSolver solver(m);
   const auto y = solver.solve(0.0).y;
-  EXPECT_NEAR(y[static_cast<std::size_t>(m.index_of("p.S02.heat_port_sink.Q_flow"))], 142.234, 1e-3);
+  EXPECT_NEAR(m.value_of("p.S02.heat_port_sink.Q_flow", y.data()), 142.234, 1e-3);
   EXPECT_THROW(m.parameters().set("p.S02.d_sh", -0.01), ModelError);
 }
 

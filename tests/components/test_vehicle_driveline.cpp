@@ -51,8 +51,8 @@ TEST(VehicleOpenDifferential, HalfTorqueEachSideAndMeanSpeed) {
   EXPECT_NEAR(across(m, res.y, "diff.diff.left.w"), 25.0, 1e-9);
   EXPECT_NEAR(across(m, res.y, "diff.diff.right.w"), 12.5, 1e-9);
   EXPECT_NEAR(across(m, res.y, "diff.diff.carrier.w"), 18.75, 1e-9);
-  const double q = res.y[static_cast<std::size_t>(m.index_of("diff.load_l.heat_port_sink.Q_flow"))] +
-                   res.y[static_cast<std::size_t>(m.index_of("diff.load_r.heat_port_sink.Q_flow"))];
+  const double q = m.value_of("diff.load_l.heat_port_sink.Q_flow", res.y.data()) +
+                   m.value_of("diff.load_r.heat_port_sink.Q_flow", res.y.data());
   EXPECT_NEAR(q / (100.0 * 18.75), 1.0, 1e-9);  // lossless differential: all input power reaches the loads
 }
 

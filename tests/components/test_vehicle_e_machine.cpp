@@ -88,7 +88,7 @@ TEST(VehicleEMachine, EfficiencyMapPowerBalance) {
   // Power balance P_el = P_mech + P_loss and the heat port carries the loss (1e-9 relative).
   SteadyStateSolver solver(mot.m);
   const auto res = solver.solve(0.0);
-  auto val = [&](const std::string& n) { return res.y[static_cast<std::size_t>(mot.m.index_of(n))]; };
+  auto val = [&](const std::string& n) { return mot.m.value_of(n, res.y.data()); };
   EXPECT_NEAR(val("bench.em.P_el") / (val("bench.em.tau") * 300.0 + val("bench.em.P_loss")), 1.0, 1e-9);
   EXPECT_NEAR(val("bench.em.heat_port_sink.Q_flow") / val("bench.em.P_loss"), 1.0, 1e-9);
   // Without a map: efficiency 1, no loss.

@@ -80,7 +80,7 @@ TEST(VehicleTyre, SteadyDriveAgainstRoadLoadClosesThePowerBalance) {
   m.assemble();
   SteadyStateSolver solver(m);
   const auto res = solver.solve(0.0);
-  auto val = [&](const std::string& n) { return res.y[static_cast<std::size_t>(m.index_of(n))]; };
+  auto val = [&](const std::string& n) { return m.value_of(n, res.y.data()); };
   const auto [iv, fv] = m.across("car.body.road.v");
   const auto [iw, fw] = m.across("car.tyre.hub.w");
   const double v = fv * res.y[static_cast<std::size_t>(iv)], w = fw * res.y[static_cast<std::size_t>(iw)];

@@ -91,6 +91,59 @@ TEST_P(ComponentJacobian, MatchesCentralDifferencesAndPatternHoldsEveryNonZero) 
   }
 }
 
+// The pattern holds only the structural non-zeros the assembly probed (lib/model.cpp build_patterns): in every
+// value of every mode (one mode switched at a time), at states on both sides of the start values, no non-zero
+// derivative may fall outside it (KLU would never see it).
+TEST_P(ComponentJacobian, PatternHoldsEveryNonZeroInEveryMode) {
+  Probe probe(GetParam());
+  Model& m = probe.m;
+  const int n = m.size();
+  const SparsePattern& pat = m.jacobian_pattern();
+  std::vector<std::pair<int, int>> mode_values;  // (global mode index, value)
+  for (const auto& c : m.components())
+    for (std::size_t k = 0; k < c->modes().size(); ++k)
+      for (int v = c->modes()[k].min; v <= c->modes()[k].max; ++v)
+        mode_values.emplace_back(c->layout().mode_base + static_cast<int>(k), v);
+  if (mode_values.empty()) mode_values.emplace_back(-1, 0);
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(0.1, 2.0);
+  std::bernoulli_distribution flip(0.5);
+  int outside = 0;
+  for (const auto& [mode, value] : mode_values) {
+    m.reset_modes();
+    if (mode >= 0) m.modes()[static_cast<std::size_t>(mode)] = value;
+    for (int trial = 0; trial < 4; ++trial) {
+      std::vector<double> y(static_cast<std::size_t>(n)), yp(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) {
+        const auto& uk = m.unknowns()[static_cast<std::size_t>(i)];
+        y[static_cast<std::size_t>(i)] = uk.start + (flip(rng) ? -1.0 : 1.0) * uk.nominal * u(rng);
+        yp[static_cast<std::size_t>(i)] = (flip(rng) ? -1.0 : 1.0) * uk.nominal * u(rng);
+      }
+      std::vector<double> Fp(static_cast<std::size_t>(n)), Fm(static_cast<std::size_t>(n));
+      for (int col = 0; col < n; ++col) {
+        const double h = 1e-6 * std::max(1.0, std::abs(y[static_cast<std::size_t>(col)]));
+        auto yy = y, yyp = yp;
+        yy[static_cast<std::size_t>(col)] += h;
+        yyp[static_cast<std::size_t>(col)] += h;
+        m.residual(0.5, yy.data(), yyp.data(), Fp.data());
+        yy[static_cast<std::size_t>(col)] -= 2.0 * h;
+        yyp[static_cast<std::size_t>(col)] -= 2.0 * h;
+        m.residual(0.5, yy.data(), yyp.data(), Fm.data());
+        for (int row = 0; row < n; ++row) {
+          const double fd = (Fp[static_cast<std::size_t>(row)] - Fm[static_cast<std::size_t>(row)]) / (2.0 * h);
+          if (pat.find(row, col) >= 0 || !std::isfinite(fd) || std::abs(fd) < 1e-9) continue;
+          ++outside;
+          ADD_FAILURE() << GetParam().type_name << " (mode " << mode << " = " << value << "): non-zero dF("
+                        << m.equations()[static_cast<std::size_t>(row)].name << ")/d("
+                        << m.unknowns()[static_cast<std::size_t>(col)].name << ") = " << fd << " outside the pattern";
+        }
+      }
+    }
+  }
+  m.reset_modes();
+  EXPECT_EQ(outside, 0);
+}
+
 TEST_P(ComponentJacobian, ParameterDerivativesMatchCentralDifferences) {
   Probe probe(GetParam());
   Model& m = probe.m;

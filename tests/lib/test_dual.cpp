@@ -49,10 +49,10 @@ TEST(DualBasics, ValueOf) {
   EXPECT_EQ(value_of(sin(D1::seeded(0.0, 0))), 0.0);  // sin(0) = 0
 }
 
-TEST(DualBasics, ADScalarHasEightDirections) {
-  static_assert(std::is_same_v<ADScalar, Dual<8>>);
-  static_assert(kDualDirections == 8);
-  const ADScalar x = ADScalar::seeded(1.0, 7);
+TEST(DualBasics, TheFrameworksDualsHaveFourAndEightDirections) {
+  static_assert(std::is_same_v<SmallDual, Dual<4>> && SmallDual::directions == 4);
+  static_assert(std::is_same_v<LargeDual, Dual<8>> && LargeDual::directions == 8);
+  const LargeDual x = LargeDual::seeded(1.0, 7);
   EXPECT_EQ(x.d.size(), 8u);
   EXPECT_EQ(x.d[7], 1.0);
 }

@@ -53,8 +53,8 @@ TEST(SteadyState, GearTrainWithViscousLosses) {
   EXPECT_NEAR(wa, 40.0 / 0.205, 1e-8);
   // Power balance: T w_a = d1 w_a^2 + d2 w_b^2, and it all leaves through the dampers' heat ports
   // (implicit heat sinks, since the ports are left unconnected).
-  const double q = res.y[static_cast<std::size_t>(g.m.index_of("train.loss_a.heat_port_sink.Q_flow"))] +
-                   res.y[static_cast<std::size_t>(g.m.index_of("train.loss_b.heat_port_sink.Q_flow"))];
+  const double q = g.m.value_of("train.loss_a.heat_port_sink.Q_flow", res.y.data()) +
+                   g.m.value_of("train.loss_b.heat_port_sink.Q_flow", res.y.data());
   EXPECT_NEAR(q / (10.0 * wa), 1.0, 1e-9);
   EXPECT_NEAR(0.02 * wa * wa + 0.5 * wb * wb, 10.0 * wa, 1e-7);
 }

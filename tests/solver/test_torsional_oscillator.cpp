@@ -92,10 +92,10 @@ TEST(DampedOscillator, PerUnknownAbsoluteToleranceAndOrderCap) {
 }
 
 TEST(DampedOscillator, AbsoluteTolerancesByUnit) {
-  // The oscillator's only unknowns in rad and rad/s are the twist osc.spring.phi_rel and the speed
-  // osc.J.flange_a.w (the others are the mount's torque and the spring's implicit heat sink, in N.m, K and W).
-  // Tolerances by unit that give those two the values named in PerUnknownAbsoluteToleranceAndOrderCap give the
-  // same tolerance vector, so the same steps and the same result.
+  // The oscillator's unknowns in rad and rad/s are the twist osc.spring.phi_rel and the speeds osc.J.flange_a.w and
+  // osc.ground.flange.w (the housing node, held at rest); the fourth is the mount's torque in N.m (the spring's heat
+  // goes to the implicit sink the assembly eliminates). Tolerances by unit that give those three the values named
+  // below give the same tolerance vector, so the same steps and the same result.
   auto run = [](const TransientOptions& opt, long* steps) {
     const Result r = run_oscillator(opt, {10.0});
     *steps = r.stats.steps;
@@ -107,6 +107,7 @@ TEST(DampedOscillator, AbsoluteTolerancesByUnit) {
   TransientOptions named = tight;
   named.absolute_tolerances["osc.spring.phi_rel"] = 1e-4;
   named.absolute_tolerances["osc.J.flange_a.w"] = 1e-3;
+  named.absolute_tolerances["osc.ground.flange.w"] = 1e-3;
   TransientOptions by_unit = tight;
   by_unit.unit_absolute_tolerances["rad"] = 1e-4;
   by_unit.unit_absolute_tolerances["rad/s"] = 1e-3;
