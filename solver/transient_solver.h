@@ -113,7 +113,6 @@ class TransientSolver {
   static std::vector<double> grid(double t0, double stop, double interval);
 
  private:
-  struct Impl;
   Model& model_;
   TransientOptions options_;
   std::vector<double> y0_consistent_, yp0_consistent_;
