@@ -14,6 +14,8 @@ WarningLog* Component::listening_warning_log() const {
   return log.listening() ? &log : nullptr;
 }
 
+double Component::value(ParamRef p) const { return model_->parameters().value(param_base_ + p.local); }
+
 Component::Component(const ComponentContext& ctx) : model_(ctx.model), name_(ctx.full_name) {
   if (model_ == nullptr) throw ModelError("component '" + name_ + "' constructed without a model");
 }

@@ -147,6 +147,9 @@ class Component {
   // constructor of the component (or from property helpers such as declare_lubricant() it calls there).
   ParamRef parameter(const std::string& name, const std::string& unit, double value, Range range,
                      const std::string& description = "");
+  // The current value of one of this component's parameters, for code outside the residual (accessors,
+  // post-processing); the residual reads parameters through its LocalView, where they carry dual derivatives.
+  double value(ParamRef p) const;
 
   // The model's warning log while it listens (it evaluates the components at an occasion's state), else
   // nullptr. For property helpers a component embeds (declare_lubricant()), which report as that component.

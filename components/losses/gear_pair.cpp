@@ -93,20 +93,19 @@ GearPair::GearPair(const ComponentContext& ctx, const gear::HelicalGearPairSpec&
 
 std::string GearPair::type_name() const { return "GearPair"; }
 
-double GearPair::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
 
 gear::HelicalGearPairGeometry<double> GearPair::geometry() const {
   gear::HelicalGearPairSpec spec;
   spec.z1 = static_cast<int>(z1_);
   spec.z2 = static_cast<int>(z2_);
-  spec.m_n_mm = param(m_n_);
-  spec.alpha_n_deg = param(alpha_n_);
-  spec.beta_deg = param(beta_);
-  spec.b1_mm = param(b1_);
-  spec.b2_mm = param(b2_);
-  spec.d_a1_mm = param(d_a1_);
-  spec.d_a2_mm = param(d_a2_);
-  spec.a_mm = param(a_);
+  spec.m_n_mm = value(m_n_);
+  spec.alpha_n_deg = value(alpha_n_);
+  spec.beta_deg = value(beta_);
+  spec.b1_mm = value(b1_);
+  spec.b2_mm = value(b2_);
+  spec.d_a1_mm = value(d_a1_);
+  spec.d_a2_mm = value(d_a2_);
+  spec.a_mm = value(a_);
   return gear::helical_gear_geometry(gear::to_si(spec));
 }
 

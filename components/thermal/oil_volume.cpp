@@ -25,20 +25,19 @@ OilVolume::OilVolume(const ComponentContext& ctx, double T_start_K, const OilFil
   port = thermal_port("port", T_start_K);
 }
 
-double OilVolume::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
 
-double OilVolume::density(double T_K) const { return param(rho15_) * (1.0 - param(a_rho_) * (T_K - kT15)); }
+double OilVolume::density(double T_K) const { return value(rho15_) * (1.0 - value(a_rho_) * (T_K - kT15)); }
 
-double OilVolume::mass() const { return density(param(T_fill_)) * param(V_fill_); }
+double OilVolume::mass() const { return density(value(T_fill_)) * value(V_fill_); }
 
 double OilVolume::volume(double T_K) const { return mass() / density(T_K); }
 
 double OilVolume::heat_capacity(double T_K) const {
-  return mass() * param(c_p0_) * (1.0 + param(a_cp_) * (T_K - param(T_ref_))) * (1.0 + param(extra_mass_));
+  return mass() * value(c_p0_) * (1.0 + value(a_cp_) * (T_K - value(T_ref_))) * (1.0 + value(extra_mass_));
 }
 
 double OilVolume::stored_heat_change(double T0_K, double T1_K) const {
-  return stored_heat_linear_cp(mass() * param(c_p0_) * (1.0 + param(extra_mass_)), param(a_cp_), param(T_ref_), T0_K, T1_K);
+  return stored_heat_linear_cp(mass() * value(c_p0_) * (1.0 + value(extra_mass_)), value(a_cp_), value(T_ref_), T0_K, T1_K);
 }
 
 std::string OilVolume::type_name() const { return "OilVolume"; }

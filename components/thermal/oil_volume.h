@@ -54,7 +54,6 @@ class OilVolume final : public Element<OilVolume> {
 
  private:
   static constexpr double kT15 = 288.15;  // 15 degC [K], reference of rho15
-  double param(ParamRef p) const;
 
   ParamRef V_fill_, T_fill_, rho15_, a_rho_, c_p0_, a_cp_, T_ref_, extra_mass_;
 };

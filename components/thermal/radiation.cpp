@@ -17,11 +17,10 @@ Radiation::Radiation(const ComponentContext& ctx, double emissivity, double area
   port_b = thermal_port("port_b");
 }
 
-double Radiation::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
 
 double Radiation::heat_flow(double T_a_K, double T_b_K) const {
   const double Ta2 = T_a_K * T_a_K, Tb2 = T_b_K * T_b_K;
-  return (param(scale_) + param(effect_)) * param(eps_) * kStefanBoltzmann * param(area_) * (Ta2 * Ta2 - Tb2 * Tb2);
+  return (value(scale_) + value(effect_)) * value(eps_) * kStefanBoltzmann * value(area_) * (Ta2 * Ta2 - Tb2 * Tb2);
 }
 
 std::string Radiation::type_name() const { return "Radiation"; }

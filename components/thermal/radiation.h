@@ -38,7 +38,6 @@ class Radiation final : public Element<Radiation> {
   }
 
  private:
-  double param(ParamRef p) const;
   ParamRef eps_, area_, scale_, effect_;
 };
 

@@ -21,7 +21,6 @@ SpeedDependentConvection::SpeedDependentConvection(const ComponentContext& ctx, 
   w = signal_input("w", "rad/s", 100.0);
 }
 
-double SpeedDependentConvection::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
 
 std::string SpeedDependentConvection::type_name() const { return "SpeedDependentConvection"; }
 

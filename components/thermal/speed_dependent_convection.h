@@ -26,7 +26,7 @@ class SpeedDependentConvection final : public Element<SpeedDependentConvection> 
   SignalInput w;  // shaft speed [rad/s]; only |w| matters
 
   // alpha(w) [W/(m2 K)] with the model's current parameter values.
-  double coefficient(double w_rad_s) const { return alpha(w_rad_s, param(alpha0_), param(k_w_), param(effect_), param(w_ref_), param(w_eps_)); }
+  double coefficient(double w_rad_s) const { return alpha(w_rad_s, value(alpha0_), value(k_w_), value(effect_), value(w_ref_), value(w_eps_)); }
 
   template <class S>
   void residual(const LocalView<S>& v, LocalResidual<S>& r) const {
@@ -43,7 +43,6 @@ class SpeedDependentConvection final : public Element<SpeedDependentConvection> 
     const S root_w = w2 * pow(w2 + w_eps * w_eps, -0.75);  // smooth sqrt(|w|) [sqrt(rad/s)]
     return alpha0 * (1.0 + (k_w + beta) * root_w / sqrt(w_ref));
   }
-  double param(ParamRef p) const;
 
   ParamRef alpha0_, area_, k_w_, w_ref_, w_eps_, effect_;
 };

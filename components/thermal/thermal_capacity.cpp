@@ -34,18 +34,17 @@ void ThermalCapacity::declare_common(double T_start_K) {
   port = thermal_port("port", T_start_K);
 }
 
-double ThermalCapacity::param(ParamRef p) const { return model().parameters().value(param_base() + p.local); }
 
 double ThermalCapacity::heat_capacity(double T_K) const {
-  const double k = 1.0 + param(extra_mass_);
-  if (!linear_cp_) return param(C_) * k;
-  return param(m_) * param(c_p0_) * (1.0 + param(a_cp_) * (T_K - param(T_ref_))) * k;
+  const double k = 1.0 + value(extra_mass_);
+  if (!linear_cp_) return value(C_) * k;
+  return value(m_) * value(c_p0_) * (1.0 + value(a_cp_) * (T_K - value(T_ref_))) * k;
 }
 
 double ThermalCapacity::stored_heat_change(double T0_K, double T1_K) const {
-  const double k = 1.0 + param(extra_mass_);
-  if (!linear_cp_) return param(C_) * k * (T1_K - T0_K);
-  return stored_heat_linear_cp(param(m_) * param(c_p0_) * k, param(a_cp_), param(T_ref_), T0_K, T1_K);
+  const double k = 1.0 + value(extra_mass_);
+  if (!linear_cp_) return value(C_) * k * (T1_K - T0_K);
+  return stored_heat_linear_cp(value(m_) * value(c_p0_) * k, value(a_cp_), value(T_ref_), T0_K, T1_K);
 }
 
 std::string ThermalCapacity::type_name() const { return "ThermalCapacity"; }

@@ -55,7 +55,6 @@ class ThermalCapacity final : public Element<ThermalCapacity> {
 
  private:
   void declare_common(double T_start_K);
-  double param(ParamRef p) const;
 
   bool linear_cp_ = false;
   ParamRef C_;                        // constant capacity
