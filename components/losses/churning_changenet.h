@@ -19,7 +19,7 @@
 //    logarithm of the switching number: printed branch exactly outside ln(N/N_c) in [-delta, +delta]
 //    (delta = blend_width, default 0.05, i.e. a band of about +-5 % around the threshold); for 6.3 the printed
 //    gap 6000 <= Re_c <= 9000 is the band.
-//  - the dimensionless numbers use the speed floor w_f = smooth_floor(w tanh(w/w_eps), w_eps) >= w_eps,
+//  - the dimensionless numbers use the speed floor w_f = softplus_floor(w tanh(w/w_eps), w_eps, w_eps) > w_eps,
 //    exact for |w| >> w_eps, so negative powers of Re and Fr stay finite at w -> 0; the torque is
 //    T(w_f) tanh(w / w_eps), odd in w. The whole loss T w leaves through the heat port.
 //  - oil properties at the heat-port temperature, floored smoothly at T_min (keeps the viscosity law defined
@@ -89,8 +89,8 @@ class ChurningChangenet final : public Element<ChurningChangenet> {
     using namespace smath;
     const S w = v(flange);
     const S w_eps = v(w_eps_);
-    const S w_f = sump::smooth_floor(w * tanh(w / w_eps), w_eps, w_eps);
-    const S T = sump::smooth_floor(S(v(heat_port)), v(T_min_), 1.0);
+    const S w_f = softplus_floor(w * tanh(w / w_eps), w_eps, w_eps);
+    const S T = softplus_floor(S(v(heat_port)), v(T_min_), 1.0);
     const LubricantState<S> oil = lubricant_at(v, oil_, T);
     const S C = form_ == ChangenetForm::AmesimSideTeeth ? amesim_torque(v, w_f, oil, value_of(w))
                                                         : velex_torque(v, w_f, oil, value_of(w));

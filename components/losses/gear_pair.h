@@ -193,8 +193,8 @@ class GearPair final : public Element<GearPair> {
   template <class S>
   S oil_temperature(const LocalView<S>& v) const {
     const S w = v(T_width_);
-    const S T_lo = v(T_min_) + sliding_rolling::softplus(S(v(heat_port) - v(T_min_)), w);
-    return v(T_max_) - sliding_rolling::softplus(S(v(T_max_) - T_lo), w);
+    const S T_lo = v(T_min_) + smath::scaled_softplus(S(v(heat_port) - v(T_min_)), w);
+    return v(T_max_) - smath::scaled_softplus(S(v(T_max_) - T_lo), w);
   }
 
  private:
@@ -211,7 +211,6 @@ class GearPair final : public Element<GearPair> {
   sliding_rolling::Coefficients<S> sliding_rolling_coefficients(const LocalView<S>& v) const {
     return {v(s_c_BK_), v(s_k_BK_), v(s_f_max_), v(s_f_width_), v(s_E_), v(s_nu_), v(s_c_DH_), v(s_c_r_), v(s_F_nu_min_)};
   }
-  double param(ParamRef p) const;
 
   double z1_, z2_, u_, h1_;
   MeshLossMethod method_;

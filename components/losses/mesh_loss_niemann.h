@@ -9,7 +9,7 @@
 //
 // Validity [R]: case-hardened steel gears in EHL/mixed lubrication. The expression diverges as v_SigmaC -> 0, so
 // v_SigmaC is floored smoothly at v_min (default 0.5 m/s), and mu_mZ is capped smoothly at mu_max (0.2, thesis):
-//   v' = (v^p + v_min^p)^(1/p),   mu' = mu / (1 + (mu/mu_max)^p)^(1/p),   p = kSmoothClampOrder = 8,
+//   v' = (v^p + v_min^p)^(1/p),   mu' = mu / (1 + (mu/mu_max)^p)^(1/p),   p = 8 (smath::smooth_floor, smooth_cap),
 // which differ from max()/min() by less than 1e-6 relative once v > 4.4 v_min and mu < 0.23 mu_max
 // (relative deviation (v_min/v)^p/p and (mu/mu_max)^p/p).
 #pragma once
@@ -18,23 +18,6 @@
 #include "lib/scalar_math.h"
 
 namespace edrive::niemann {
-
-// Order p of the smooth floor/cap above (shape of the regularisation, not a physical coefficient).
-inline constexpr double kSmoothClampOrder = 8.0;
-
-// (x^p + lo^p)^(1/p) for x >= 0: a smooth max(x, lo).
-template <class S>
-S smooth_floor(const S& x, const S& lo) {
-  using namespace smath;
-  return pow(pow(x, kSmoothClampOrder) + pow(lo, kSmoothClampOrder), 1.0 / kSmoothClampOrder);
-}
-
-// x / (1 + (x/hi)^p)^(1/p) for x >= 0: a smooth min(x, hi).
-template <class S>
-S smooth_cap(const S& x, const S& hi) {
-  using namespace smath;
-  return x * pow(1.0 + pow(x / hi, kSmoothClampOrder), -1.0 / kSmoothClampOrder);
-}
 
 // Coefficients; defaults are physics.md 4.3's test-vector assumptions.
 template <class S>

@@ -42,8 +42,6 @@
 namespace edrive::sliding_rolling {
 
 inline constexpr int kGaussPointsPerSegment = 8;
-// Order p of the smooth floor/cap (shape of the regularisation, not a physical coefficient).
-inline constexpr double kSmoothClampOrder = 8.0;
 
 struct GaussNode {
   double x = 0.0;  // node on [-1, 1]
@@ -111,33 +109,12 @@ struct MeshLoss {
   S T_rolling;  // rolling loss torque on the driving gear [N m]; P_r = T_rolling omega_d
 };
 
-// smooth max(x, 0): w ln(1 + exp(x/w)), written overflow-free.
-template <class S>
-S softplus(const S& x, const S& w) {
-  using namespace smath;
-  const S z = x / w;
-  if (value_of(z) > 0.0) return x + w * log(1.0 + exp(-z));
-  return w * log(1.0 + exp(z));
-}
-
-// Smooth max(x, lo) for x >= 0 and smooth min(x, hi) for x >= 0 (see the header comment).
-template <class S>
-S smooth_floor(const S& x, const S& lo) {
-  using namespace smath;
-  return pow(pow(x, kSmoothClampOrder) + pow(lo, kSmoothClampOrder), 1.0 / kSmoothClampOrder);
-}
-template <class S>
-S smooth_cap(const S& x, const S& hi) {
-  using namespace smath;
-  return x * pow(1.0 + pow(x / hi, kSmoothClampOrder), -1.0 / kSmoothClampOrder);
-}
-
 // Benedict-Kelley sliding friction coefficient (2.9), guarded to [0, f_max]. F_nu [N/m], eta [Pa s], V [m/s] > 0.
 template <class S>
 S benedict_kelley(const S& F_nu_N_m, const S& eta_Pa_s, const S& V_g, const S& V_r, const Coefficients<S>& c) {
   using namespace smath;
   const S f = c.c_BK * log10(c.k_BK * F_nu_N_m / (eta_Pa_s * V_g * V_r * V_r));
-  return smooth_cap(softplus(f, c.f_width), c.f_max);
+  return smooth_cap(scaled_softplus(f, c.f_width), c.f_max);
 }
 
 // E' (2.15) for two bodies of the same material.

@@ -15,8 +15,7 @@
 // little), and the oil held up on walls and in circulation at speed is not subtracted.
 //
 // Numerical guards: the correlations need h_e > 0, so the depth used is a smooth floor of the geometric one at
-// h_min (softplus of width h_min; exact to double precision once h_e > ~40 h_min). The helpers below are generic
-// smooth functions the churning components also use (candidates for lib/scalar_math.h).
+// h_min (smath::softplus_floor of width h_min; exact to double precision once h_e > ~40 h_min).
 #pragma once
 
 #include <cmath>
@@ -29,26 +28,6 @@
 namespace edrive {
 
 namespace sump {
-
-// log(1 + exp(z)) without overflow; C-infinity (the two branches are the same analytic function).
-template <class S>
-S softplus(const S& z) {
-  using namespace smath;
-  if (value_of(z) > 0.0) return z + log(1.0 + exp(-z));
-  return log(1.0 + exp(z));
-}
-
-// Smooth max(x, lo) with transition width eps: lo + eps softplus((x - lo)/eps) (>= lo, = x for x - lo >> eps).
-template <class S, class L, class E>
-S smooth_floor(const S& x, const L& lo, const E& eps) {
-  return lo + eps * softplus((x - lo) / eps);
-}
-
-// Smooth min(x, hi) with transition width eps.
-template <class S, class H, class E>
-S smooth_ceiling(const S& x, const H& hi, const E& eps) {
-  return hi - eps * softplus((hi - x) / eps);
-}
 
 // C2 step 0 -> 1 for t from 0 to 1 (6t^5 - 15t^4 + 10t^3), exactly 0 / 1 outside.
 template <class S>
@@ -207,7 +186,7 @@ S geometric_immersion_depth(const LocalView<S>& v, const ImmersionParams& p, con
 template <class S>
 S immersion_depth(const LocalView<S>& v, const ImmersionParams& p, const S& R_t) {
   const S h_min = v(p.depth_floor);
-  return sump::smooth_floor(geometric_immersion_depth(v, p, R_t) * (1.0 + v(p.immersion_effect)), h_min, h_min);
+  return smath::softplus_floor(geometric_immersion_depth(v, p, R_t) * (1.0 + v(p.immersion_effect)), h_min, h_min);
 }
 
 }  // namespace edrive

@@ -133,7 +133,7 @@ TEST(MeshLossNiemann, SpeedFloorAndFrictionCap) {
   EXPECT_NEAR(niemann::mean_friction_coefficient(4000.0, 0.039, 0.0, 6.8655e-3, kEta40, c),
               niemann::mean_friction_coefficient(4000.0, 0.039, 0.5, 6.8655e-3, kEta40, c) * std::pow(2.0, 0.2 / 8.0), 1e-15);
   // Far above the floor the smooth floor is the identity to < 1e-12 (14.75 m/s: (0.5/14.75)^8/8 = 2e-13).
-  EXPECT_NEAR(niemann::smooth_floor(14.7532, 0.5), 14.7532, 1e-11);
+  EXPECT_NEAR(smath::smooth_floor(14.7532, 0.5), 14.7532, 1e-11);
   c.mu_max = 0.2;
   // The cap: an extreme load at low speed would give mu >> 0.2; the smooth cap keeps it below 0.2.
   const double mu_hi = niemann::mean_friction_coefficient(1e9, 0.039, 0.0, 6.8655e-3, kEta40, c);
