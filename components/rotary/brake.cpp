@@ -5,12 +5,12 @@
 
 namespace edrive {
 
-Brake::Brake(const ComponentContext& ctx, const BrakeSpec& spec) : Element(ctx), use_support_(spec.use_support) {
+Brake::Brake(const ComponentContext& ctx, const BrakeSpec& spec) : PartialFriction(ctx), use_support_(spec.use_support) {
   // Defaults and ranges: Modelica.Mechanics.Rotational.Components.Brake (peak >= 1, cgeo >= 0, fn_max >= 0).
   fn_max_ = parameter("fn_max", "N", spec.fn_max_N, Range::non_negative(), "maximum normal force");
   peak_ = parameter("peak", "1", spec.peak, Range::at_least(1.0), "break-away factor: tau0_max = peak * tau0");
   cgeo_ = parameter("cgeo", "m", spec.cgeo_m, Range::non_negative(), "geometry constant of the friction faces");
-  T_lock_ = parameter("T_lock", "s", spec.T_lock_s, Range::positive(), "drift stabilisation of w_rel when stuck");
+  declare_lock_drift(spec.T_lock_s);
   mu_ = friction_table(name() + ".mu_pos", spec.mu_pos);
   mu0_ = mu_(0.0);
   flange_a = rotary_port("flange_a");
@@ -18,35 +18,12 @@ Brake::Brake(const ComponentContext& ctx, const BrakeSpec& spec) : Element(ctx),
   rigid(flange_a, flange_b);
   if (use_support_) support = rotary_port("support");
   f_normalized = signal_input("f_normalized", "1");
-  heat_port = optional_heat_port("heat_port", 313.15);
-  tau = variable("tau", "N.m", VarKind::Algebraic, std::max(1.0, spec.fn_max_N * spec.cgeo_m * std::abs(mu0_)), 0.0);
-  law_ = equation("friction law");
-  const int m0 = static_cast<int>(spec.initial_mode);
-  mode_ = mode("mode", m0, static_cast<int>(FrictionMode::Backward), static_cast<int>(FrictionMode::Free));
-  mode_out = signal_output("mode", "1", 1.0, static_cast<double>(m0));
-  declare_zero_crossings(FrictionModeMachine::kRoots);
+  declare_heat_port();
+  declare_friction_law(spec.initial_mode, FrictionMode::Free,
+                       std::max(1.0, spec.fn_max_N * spec.cgeo_m * std::abs(mu0_)));
 }
 
 std::string Brake::type_name() const { return "Brake"; }
-
-FrictionState Brake::state(const LocalView<double>& v) const {
-  FrictionState s;
-  s.w_rel = use_support_ ? v(flange_a) - v(support) : v(flange_a);
-  s.tau = v(tau);
-  s.fn = v(fn_max_) * v(f_normalized);
-  s.tau0_max = v(peak_) * mu0_ * v(cgeo_) * s.fn;
-  return s;
-}
-
-void Brake::zero_crossings(const LocalView<double>& v, double* g) const { FrictionModeMachine::roots(v.mode(mode_), state(v), g); }
-
-bool Brake::update_modes(const LocalView<double>& v, const int* direction, int* modes) const {
-  return FrictionModeMachine::update(modes[mode_.local], state(v), direction);
-}
-
-bool Brake::recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const {
-  return FrictionModeMachine::recheck(modes[mode_.local], state(v), direction);
-}
 
 }  // namespace edrive
 

@@ -1,21 +1,16 @@
-// Brake based on Coulomb friction (Modelica.Mechanics.Rotational.Components.Brake), with the stick/slip mode
-// machine of components/rotary/friction_mode.h. flange_a and flange_b are one rigid shaft (speed w); the
-// friction acts against the housing (w_support = 0) or, if built with a support flange, against it.
+// Brake based on Coulomb friction (Modelica.Mechanics.Rotational.Components.Brake) on the friction base
+// (components/rotary/partial_friction.h: modes, friction law, events). flange_a and flange_b are one rigid shaft
+// (speed w); the friction acts against the housing (w_support = 0) or, if built with one, a support flange.
 //   w_rel = w - w_support,  fn = fn_max * f_normalized                          [rad/s], [N]
-//   Forward  (+1): tau =  cgeo * fn * mu(w_rel)
-//   Backward (-1): tau = -cgeo * fn * mu(-w_rel)
-//   Stuck     (0): T_lock * d(w_rel)/dt + w_rel = 0, tau is the holding torque (an algebraic unknown)
-//   Free      (2): tau = 0 (fn <= 0)
-//   flange_a.tau + flange_b.tau = tau (the brake absorbs tau at its shaft), support.tau = -tau;
-//   break-away when |tau| > tau0_max = peak * cgeo * mu(0) * fn; loss tau * w_rel [W] to the heat port.
+//   sliding torque cgeo * fn * mu(w_rel); break-away when |tau| > tau0_max = peak * cgeo * mu(0) * fn;
+//   free when fn <= 0; flange_a.tau + flange_b.tau = tau (the brake absorbs tau at its shaft), support.tau = -tau.
 // See docs/components/clutch.md.
 #pragma once
 
 #include <utility>
 #include <vector>
 
-#include "components/rotary/friction_mode.h"
-#include "lib/component.h"
+#include "components/rotary/partial_friction.h"
 
 namespace edrive {
 
@@ -29,7 +24,7 @@ struct BrakeSpec {
   double T_lock_s = 1e-3;    // drift stabilisation of w_rel when stuck
 };
 
-class Brake final : public Element<Brake> {
+class Brake final : public PartialFriction<Brake> {
  public:
   Brake(const ComponentContext& ctx, const BrakeSpec& spec = {});
   std::string type_name() const override;
@@ -37,49 +32,32 @@ class Brake final : public Element<Brake> {
   RotaryPort flange_a, flange_b;
   RotaryPort support;  // only if spec.use_support
   SignalInput f_normalized;
-  ThermalPort heat_port;
-  SignalOutput mode_out;  // "mode": the friction mode as a signal (-1, 0, 1, 2)
-  VarRef tau;
 
-  template <class S>
-  void residual(const LocalView<S>& v, LocalResidual<S>& r) const {
-    const S w_rel = use_support_ ? S(v(flange_a) - v(support)) : S(v(flange_a));
-    const S fn = v(fn_max_) * v(f_normalized);
-    const int m = v.mode(mode_);
-    switch (static_cast<FrictionMode>(m)) {
-      case FrictionMode::Forward:
-        r[law_] = v(tau) - v(cgeo_) * fn * mu_(w_rel);
-        break;
-      case FrictionMode::Backward:
-        r[law_] = v(tau) + v(cgeo_) * fn * mu_(S(-w_rel));
-        break;
-      case FrictionMode::Stuck: {
-        const S a_rel = use_support_ ? S(v.der(flange_a) - v.der(support)) : S(v.der(flange_a));
-        r[law_] = v(T_lock_) * a_rel + w_rel;
-        break;
-      }
-      default:
-        r[law_] = S(v(tau));
-        break;
-    }
-    r.flow(flange_a) += v(tau);
-    if (use_support_) r.flow(support) -= v(tau);
-    r.flow(heat_port) -= v(tau) * w_rel;
-    r.output(mode_out, S(static_cast<double>(m)));
-  }
-
-  void zero_crossings(const LocalView<double>& v, double* g) const override;
-  bool update_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
-  bool recheck_modes(const LocalView<double>& v, const int* direction, int* modes) const override;
   double mu0() const { return mu0_; }
 
  private:
-  FrictionState state(const LocalView<double>& v) const;
+  friend class PartialFriction<Brake>;
+
+  template <class S>
+  S relative_speed(const LocalView<S>& v) const { return use_support_ ? S(v(flange_a) - v(support)) : S(v(flange_a)); }
+  template <class S>
+  S relative_acceleration(const LocalView<S>& v) const {
+    return use_support_ ? S(v.der(flange_a) - v.der(support)) : S(v.der(flange_a));
+  }
+  template <class S>
+  S normal_force(const LocalView<S>& v) const { return v(fn_max_) * v(f_normalized); }
+  template <class S>
+  S sliding_torque(const LocalView<S>& v, const S& w) const { return v(cgeo_) * normal_force(v) * mu_(w); }
+  double break_away_torque(const LocalView<double>& v, double fn) const { return v(peak_) * mu0_ * v(cgeo_) * fn; }
+
+  template <class S>
+  void flange_equations(const LocalView<S>& v, LocalResidual<S>& r, const S& /*w_rel*/) const {
+    r.flow(flange_a) += v(tau);
+    if (use_support_) r.flow(support) -= v(tau);
+  }
 
   bool use_support_;
-  ParamRef fn_max_, peak_, cgeo_, T_lock_;
-  EqRef law_;
-  ModeRef mode_;
+  ParamRef fn_max_, peak_, cgeo_;
   Table1D mu_;
   double mu0_ = 0.0;
 };

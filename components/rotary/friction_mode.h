@@ -1,4 +1,5 @@
-// The stick/slip mode machine shared by Clutch, Brake and BearingFriction: an event-driven equivalent of
+// The stick/slip mode machine of the friction base (components/rotary/partial_friction.h, which Clutch, Brake and
+// BearingFriction derive from): an event-driven equivalent of the mode logic of
 // Modelica.Mechanics.Rotational.Interfaces.PartialFriction (Otter, Elmqvist, Mattsson 1999, "Hybrid modeling
 // in Modelica based on the synchronous data flow principle").
 // Unlike the smooth loss components (tanh(w / w_eps) regularisation), these elements switch exactly: they

@@ -1,5 +1,5 @@
-// Clutch, Brake and BearingFriction (Coulomb friction with the stick/slip mode machine of
-// components/rotary/friction_mode.h): lock-up and break-away against hand calculations, the power balance in
+// Clutch, Brake and BearingFriction (Coulomb friction on the friction base components/rotary/partial_friction.h
+// with the stick/slip mode machine of components/rotary/friction_mode.h): lock-up and break-away against hand calculations, the power balance in
 // sliding, the free <-> engaged transitions, and the exact Jacobian in every mode.
 #include <gtest/gtest.h>
 
