@@ -3,7 +3,6 @@
 #include "models/diagnose/effect_selection_report.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include <fmt/format.h>
 
