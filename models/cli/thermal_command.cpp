@@ -82,7 +82,8 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
 
   os << fmt::format("thermal bench run: {} ({:.0f} s, {} samples) on {}\n", o.run.empty() ? "the bundled programme" : o.run,
                     run.duration_s(), run.time_s.size(), model_path);
-  os << fmt::format("  {}; heat path: losses -> {} -> oil -> housing -> ambient\n", gearbox_text, spec.thermal->losses_into);
+  os << fmt::format("  {}; heat path: losses -> {} -> oil -> housing -> ambient\n", gearbox_text,
+                    word_for(spec.thermal->losses_into, gearbox::kLossHeatNodeWords));
   os << fmt::format("  IDA + KLU: {} unknowns, {} steps, wall {:.3f} s (real-time factor {:.0f})\n", bench->model().size(),
                     r.stats.steps, r.wall_s, run.duration_s() / std::max(r.wall_s, 1e-9));
   for (const auto& [node, trace] : r.temperatures_C)

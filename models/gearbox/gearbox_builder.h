@@ -1,7 +1,8 @@
-// Turns a GearboxSpec (a gearbox data file) into a subsystem of library components: one inertia per shaft
-// (rigid couplings join shafts), a GearPair per stage, ShaftStatics per supported shaft feeding the bearings'
-// load ports, a BearingSchaeffler per bearing, a SealIsoTr14179 per seal, the churning of the dipping gear, and
-// every heat port joined to one oil heat node. A new gearbox is a new data file, not new C++.
+// Turns a GearboxSpec (a gearbox data file) into a subsystem of library components, one step per kind of part:
+// one inertia per shaft (rigid couplings join shafts), a GearPair per stage, a BearingSchaeffler per bearing,
+// ShaftStatics per supported shaft feeding the bearings' load ports (fixed loads for the others), a SealIsoTr14179
+// per seal, the churning of the dipping gear, the diagnosis effect sites, and every heat port joined to one oil
+// heat node. A new gearbox is a new data file, not new C++.
 #pragma once
 
 #include <map>

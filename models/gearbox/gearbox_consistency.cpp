@@ -8,6 +8,7 @@
 
 #include "components/losses/helical_gear_geometry.h"
 #include "lib/error.h"
+#include "models/gearbox/gear_pair_spec.h"
 
 namespace edrive::gearbox {
 
@@ -46,7 +47,7 @@ bool overlap(double x1, double w1, double x2, double w2) { return std::abs(x1 - 
 void check_gear_clears_bearings(const GearboxSpec& g, std::size_t i) {
   const GearSpec& s = g.gears[i];
   for (const auto& b : g.bearings) {
-    if (b.shaft != s.shaft || !b.x_mm || b.type == "tapered_roller" || !(b.B_mm > 0.0)) continue;
+    if (b.shaft != s.shaft || !b.x_mm || b.type == BearingType::TaperedRoller || !(b.B_mm > 0.0)) continue;
     if (overlap(s.x_mm, s.b_mm, *b.x_mm, b.B_mm))
       fail(g, fmt::format("/gears/{}/x_mm", i), fmt::format("gear '{}' (x {} mm, width {} mm) overlaps bearing '{}' (x {} mm, width {} mm) on shaft '{}'",
                                                             s.id, s.x_mm, s.b_mm, b.id, *b.x_mm, b.B_mm, s.shaft));
@@ -104,20 +105,8 @@ void check_stage(const GearboxSpec& g, std::size_t i) {
 // The remaining mesh conditions (interference, contact ratio >= 1) as the gear-pair component checks them.
 void check_mesh(const GearboxSpec& g, std::size_t i) {
   const StageSpec& st = g.stages[i];
-  const GearSpec &p = g.gear(st.pinion), &w = g.gear(st.wheel);
-  gear::HelicalGearPairSpec s;
-  s.z1 = p.z;
-  s.z2 = w.z;
-  s.m_n_mm = p.m_n_mm;
-  s.alpha_n_deg = p.alpha_n_deg;
-  s.beta_deg = p.beta_deg;
-  s.b1_mm = p.b_mm;
-  s.b2_mm = w.b_mm;
-  s.d_a1_mm = p.d_a_mm;
-  s.d_a2_mm = w.d_a_mm;
-  s.a_mm = st.centre_distance_mm;
   try {
-    (void)gear::helical_gear_geometry(st.id, s);
+    (void)gear::helical_gear_geometry(st.id, gear_pair_spec(g, st));
   } catch (const ModelError& e) {
     fail(g, fmt::format("/stages/{}", i), e.what());
   }
@@ -139,9 +128,9 @@ void check_churning(const GearboxSpec& g) {
   const ChurningSpec& c = *g.churning;
   const GearSpec& w = g.gear(c.gear);
   const double r_a = 0.5 * w.d_a_mm;
-  if (c.immersion == "given" && !(c.depth_mm <= r_a))
+  if (c.immersion == ImmersionModel::Given && !(c.depth_mm <= r_a))
     fail(g, "/churning/depth_mm", fmt::format("immersion depth {} mm exceeds the tip radius d_a/2 = {} mm of gear '{}'", c.depth_mm, r_a, w.id));
-  if (c.immersion == "rectangular_sump" && !(c.sump_floor_below_axis_mm > r_a))
+  if (c.immersion == ImmersionModel::RectangularSump && !(c.sump_floor_below_axis_mm > r_a))
     fail(g, "/churning/sump_floor_below_axis_mm",
          fmt::format("sump floor {} mm below the axis is not below the tip radius d_a/2 = {} mm of gear '{}' (the wheel would hit the floor)",
                      c.sump_floor_below_axis_mm, r_a, w.id));

@@ -1,6 +1,7 @@
 // The data of a gearbox, as read from a gearbox data file (docs/gearbox-template.md): shafts, gears, stages,
-// bearings, seals, lubricants, the dipping gear, and the record of assumed values. A new gearbox is a new data
-// file; GearboxBuilder turns the spec into a model of library components.
+// bearings, seals, lubricants, the dipping gear, and the record of assumed values. Every word of the data file's
+// vocabulary is held as its enum (gearbox_vocabulary.h). A new gearbox is a new data file; build_gearbox turns the
+// spec into a model of library components.
 #pragma once
 
 #include <map>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "components/lubricant/lubricant.h"
+#include "models/gearbox/gearbox_vocabulary.h"
 
 namespace edrive::gearbox {
 
@@ -27,7 +29,7 @@ struct GearSpec {
   std::string id, shaft;
   int z = 0;
   double m_n_mm = 0, alpha_n_deg = 20, beta_deg = 0;
-  std::string hand = "right";  // right / left
+  gear::GearHand hand = gear::GearHand::Right;
   double b_mm = 0, d_a_mm = 0, d_f_mm = 0;
   double x_mm = 0;               // axial position on the shaft (same axis as the bearings)
   std::string comment;
@@ -36,8 +38,8 @@ struct GearSpec {
 struct StageSpec {
   std::string id, pinion, wheel;
   double centre_distance_mm = 0;
-  std::string method = "niemann";     // niemann | sliding_rolling
-  std::string hv_form = "rigid_sharing";  // ohlendorf | rigid_sharing | uniform
+  MeshLossMethod method = MeshLossMethod::Niemann;
+  gear::GearLossFactorForm hv_form = gear::GearLossFactorForm::RigidSharing;
   double R_a_um = 0.5, X_L = 1.0, K_A = 1.0;
   // Direction from the pinion's axis to the wheel's axis in the housing's transverse plane [deg] (for statics).
   double direction_deg = 0;
@@ -46,7 +48,7 @@ struct StageSpec {
 
 struct BearingSpec {
   std::string id, shaft;
-  std::string type;  // deep_groove_ball | cylindrical_roller | tapered_roller
+  BearingType type = BearingType::DeepGrooveBall;  // required in the data file
   double d_mm = 0, D_mm = 0, B_mm = 0, C0_kN = 0, C_kN = 0;
   std::string lubricant;
   double f0 = 0, f1 = 0, Y = 0;
@@ -66,14 +68,14 @@ struct SealSpec {
 struct ShaftSupportSpec {
   std::string shaft;
   std::string bearing_a, bearing_b;
-  std::string axial = "locating_a";  // locating_a | locating_b | tapered_x | tapered_o
+  AxialSupport axial = AxialSupport::LocatingA;  // A, B: bearing_a, bearing_b
   std::string comment;
 };
 
 struct ChurningSpec {
   std::string gear;
-  std::string method = "changenet";  // changenet | iso_tr14179
-  std::string immersion = "given";   // given | rectangular_sump
+  ChurningLaw method = ChurningLaw::Changenet;
+  ImmersionModel immersion = ImmersionModel::Given;
   double depth_mm = 0;               // given
   double oil_volume_l = 1.2;
   double sump_length_mm = 0, sump_width_mm = 0, sump_floor_below_axis_mm = 0;  // rectangular_sump
@@ -92,7 +94,7 @@ struct ThermalSpec {
   double oil_volume_l = 1.2, oil_fill_temp_C = 15.0, oil_cp_J_per_kgK = 1991.0;
   double oil_area_m2 = 0.6, oil_to_housing_W_per_m2K = 300.0;
   double housing_emissivity = 0.0;  // 0: no radiation modelled (the reference model has none)
-  std::string losses_into = "steel";  // steel | oil: the node every loss heat port is joined to
+  LossHeatNode losses_into = LossHeatNode::Steel;  // the node every loss heat port is joined to
   std::string comment;
 };
 

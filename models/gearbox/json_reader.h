@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/gearbox/word_table.h"
+
 namespace edrive::json {
 
 // Parses a file; throws InputError "<path>:<line>:<column>: malformed JSON: ..." or "<path>: cannot open".
@@ -52,6 +54,15 @@ class Node {
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string one_of(const std::string& key, const std::vector<std::string>& allowed) const;
   std::string one_of_or(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const;
+  // A word of `table`, as the enum value it means; any other string is refused like one_of does.
+  template <class E, std::size_t N>
+  E word(const std::string& key, const WordTable<E, N>& table) const {
+    return *value_for(one_of(key, words_of(table)), table);
+  }
+  template <class E, std::size_t N>
+  E word_or(const std::string& key, const WordTable<E, N>& table, E fallback) const {
+    return has(key) ? word(key, table) : fallback;
+  }
   // Throws InputError "<file>: <path>/<key>: <problem>".
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   // Throws if `key` is present: it is known, but means nothing in this context (`why` says so).

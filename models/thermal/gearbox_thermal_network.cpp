@@ -63,7 +63,7 @@ ThermalNodes build_thermal_network(System& scope, const gearbox::ThermalSpec& sp
   n.ambient = ambient.port;
   n.ambient_temperature = ambient.T_ref;
   n.splash_speed = steel_oil.w;
-  n.loss_node = spec.losses_into == "oil" ? n.oil : n.steel;
+  n.loss_node = spec.losses_into == gearbox::LossHeatNode::Oil ? n.oil : n.steel;
   n.temperature_unknowns = {{"steel", steel.name() + ".port.T"}, {"oil", oil_fill.name() + ".port.T"},
                             {"housing", housing.name() + ".port.T"}};
   n.alpha_params = {steel_oil.name() + ".alpha0", oil_housing.name() + ".alpha", housing_air.name() + ".alpha"};

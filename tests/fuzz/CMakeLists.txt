@@ -17,6 +17,8 @@ add_library(edrive_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/models/gearbox/json_reader.cpp
   ${PROJECT_SOURCE_DIR}/models/gearbox/spelling.cpp
   ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_spec.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_spec_reader.cpp
+  ${PROJECT_SOURCE_DIR}/models/gearbox/gear_pair_spec.cpp
   ${PROJECT_SOURCE_DIR}/models/gearbox/gearbox_consistency.cpp
   ${PROJECT_SOURCE_DIR}/components/losses/helical_gear_geometry.cpp
   ${PROJECT_SOURCE_DIR}/models/analysis/operating_point.cpp
