@@ -236,8 +236,4 @@ std::string Node::one_of(const std::string& key, const std::vector<std::string>&
   fail(key, fmt::format("unknown value '{}' (allowed: {})", v, list));
 }
 
-std::string Node::one_of_or(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const {
-  return has(key) ? one_of(key, allowed) : fallback;
-}
-
 }  // namespace edrive::json

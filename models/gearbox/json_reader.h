@@ -52,13 +52,14 @@ class Node {
   // Required pair [a, b] of numbers in [lo, hi] with a < b, e.g. "oil_temp_C": [-20, 120].
   std::pair<double, double> interval(const std::string& key, double lo, double hi) const;
   bool boolean_or(const std::string& key, bool fallback) const;
+  // Required string that is one of `allowed`; otherwise "unknown value 'x' (allowed: a, b, ...)".
   std::string one_of(const std::string& key, const std::vector<std::string>& allowed) const;
-  std::string one_of_or(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const;
-  // A word of `table`, as the enum value it means; any other string is refused like one_of does.
+  // A required word of `table`, as the enum value it means; any other string is refused as one_of refuses it.
   template <class E, std::size_t N>
   E word(const std::string& key, const WordTable<E, N>& table) const {
     return *value_for(one_of(key, words_of(table)), table);
   }
+  // An optional word: `fallback` when the key is absent.
   template <class E, std::size_t N>
   E word_or(const std::string& key, const WordTable<E, N>& table, E fallback) const {
     return has(key) ? word(key, table) : fallback;
