@@ -143,6 +143,16 @@ class Component {
     return false;
   }
 
+  // How this component stores kinetic energy, E = 1/2 inertia speed^2 (Drake's DoCalcKineticEnergy): the
+  // parameter of its inertia [kg m2] or mass [kg] and the port whose across value is its speed. Energy balances
+  // sum E, and meter the work done on it, over every component that has one, without a list of types.
+  // nullopt (the default): the component stores none.
+  struct KineticEnergyStorage {
+    ParamRef inertia;
+    detail::PortHandle speed;
+  };
+  virtual std::optional<KineticEnergyStorage> kinetic_energy_storage() const { return std::nullopt; }
+
   // Declares a parameter in the model-level vector (checked against its range). Call it only from the
   // constructor of the component (or from property helpers such as declare_lubricant() it calls there).
   ParamRef parameter(const std::string& name, const std::string& unit, double value, Range range,

@@ -14,6 +14,10 @@ Inertia::Inertia(const ComponentContext& ctx, double J_kg_m2, std::optional<doub
 
 std::string Inertia::type_name() const { return "Inertia"; }
 
+std::optional<Component::KineticEnergyStorage> Inertia::kinetic_energy_storage() const {
+  return KineticEnergyStorage{J_, flange_a};
+}
+
 }  // namespace edrive
 
 EDRIVE_REGISTER_COMPONENT(Inertia, [](edrive::System& s) -> edrive::Component& { return s.add<edrive::Inertia>("J", 0.7); })

@@ -15,6 +15,7 @@ class Inertia final : public Element<Inertia> {
   // J_kg_m2 > 0; w_start_rad_s: initial speed (fixed), if given.
   Inertia(const ComponentContext& ctx, double J_kg_m2, std::optional<double> w_start_rad_s = std::nullopt);
   std::string type_name() const override;
+  std::optional<KineticEnergyStorage> kinetic_energy_storage() const override;  // J at the flanges' speed
 
   RotaryPort flange_a, flange_b;
 

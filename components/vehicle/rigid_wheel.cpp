@@ -22,6 +22,10 @@ RigidWheel::RigidWheel(const ComponentContext& ctx, double r_m, double J_kg_m2) 
 
 std::string RigidWheel::type_name() const { return "RigidWheel"; }
 
+std::optional<Component::KineticEnergyStorage> RigidWheel::kinetic_energy_storage() const {
+  return KineticEnergyStorage{J_, hub};
+}
+
 }  // namespace edrive
 
 EDRIVE_REGISTER_COMPONENT(RigidWheel, [](edrive::System& s) -> edrive::Component& {

@@ -16,6 +16,7 @@ class RigidWheel final : public Element<RigidWheel> {
   // (erad2450.md: 1.8 kg m2 each).
   RigidWheel(const ComponentContext& ctx, double r_m = 0.336, double J_kg_m2 = 1.8);
   std::string type_name() const override;
+  std::optional<KineticEnergyStorage> kinetic_energy_storage() const override;  // J at the hub speed
   double radius() const { return r_; }
 
   RotaryPort hub;

@@ -24,6 +24,8 @@ class SideShaft final : public Element<SideShaft> {
 
   explicit SideShaft(const ComponentContext& ctx, const SideShaftSpec& spec = {});
   std::string type_name() const override;
+  // The spring: stored energy 1/2 c phi^2 (the shaft itself is massless: no kinetic energy).
+  ParamRef stiffness() const { return c_; }
 
   RotaryPort flange_a, flange_b;
   ThermalPort heat_port;

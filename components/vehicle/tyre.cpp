@@ -30,6 +30,8 @@ Tyre::Tyre(const ComponentContext& ctx, const TyreSpec& spec) : Element(ctx), us
 
 std::string Tyre::type_name() const { return "Tyre"; }
 
+std::optional<Component::KineticEnergyStorage> Tyre::kinetic_energy_storage() const { return KineticEnergyStorage{J_, hub}; }
+
 }  // namespace edrive
 
 EDRIVE_REGISTER_COMPONENT(Tyre, [](edrive::System& s) -> edrive::Component& {

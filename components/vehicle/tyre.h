@@ -35,6 +35,8 @@ class Tyre final : public Element<Tyre> {
  public:
   explicit Tyre(const ComponentContext& ctx, const TyreSpec& spec = {});
   std::string type_name() const override;
+  // The wheel's rotation, J at the hub speed (the slip moves no mass).
+  std::optional<KineticEnergyStorage> kinetic_energy_storage() const override;
 
   RotaryPort hub;
   TranslationalPort road;

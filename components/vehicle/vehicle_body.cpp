@@ -39,6 +39,10 @@ VehicleBody::VehicleBody(const ComponentContext& ctx, const VehicleBodySpec& spe
 
 std::string VehicleBody::type_name() const { return "VehicleBody"; }
 
+std::optional<Component::KineticEnergyStorage> VehicleBody::kinetic_energy_storage() const {
+  return KineticEnergyStorage{m_, road};
+}
+
 }  // namespace edrive
 
 EDRIVE_REGISTER_COMPONENT(VehicleBody, [](edrive::System& s) -> edrive::Component& {

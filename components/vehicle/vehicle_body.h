@@ -40,6 +40,8 @@ class VehicleBody final : public Element<VehicleBody> {
 
   explicit VehicleBody(const ComponentContext& ctx, const VehicleBodySpec& spec = {});
   std::string type_name() const override;
+  // The translation, m at the road speed (the wheels' rotation is the wheels').
+  std::optional<KineticEnergyStorage> kinetic_energy_storage() const override;
 
   TranslationalPort road;  // tyre contact forces (positive into the body = propulsive)
   SignalInput slope;       // road gradient [%] (100 * tan(alpha)), uphill positive
