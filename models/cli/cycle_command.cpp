@@ -15,6 +15,7 @@
 #include "models/analysis/map_io.h"
 #include "models/erad2450/erad2450_vehicle.h"
 #include "models/gearbox/gearbox_spec.h"
+#include "models/thermal/gearbox_variant.h"
 #include "models/thermal/loss_table.h"
 #include "models/vehicle/cycle_plots.h"
 #include "models/vehicle/drive_cycle.h"
@@ -85,7 +86,8 @@ void print_report(std::ostream& os, const erad2450::CycleResult& r, const vehicl
   const double kWh = 3.6e6;
   os << fmt::format("cycle run: {} ({:.0f} s, {:.3f} km, max {:.1f} km/h) with the eRAD2450 SUV, {} gearbox + thermal network, "
                     "ambient and start {:.0f} degC\n",
-                    cycle_title(r.cycle), cycle.duration_s(), cycle.distance_km(), cycle.max_speed_kmh(), r.gearbox, o.ambient_C);
+                    cycle_title(r.cycle), cycle.duration_s(), cycle.distance_km(), cycle.max_speed_kmh(), thermal::to_string(r.gearbox),
+                    o.ambient_C);
   os << fmt::format("  IDA + KLU: {} unknowns, {} steps, wall {:.3f} s (real-time factor {:.0f}){}\n", r.unknowns, r.stats.steps,
                     r.wall_s, r.duration_s / std::max(r.wall_s, 1e-9),
                     r.stats.corrector_restarts > 0 ? fmt::format(", {} corrector restart(s)", r.stats.corrector_restarts) : std::string());
@@ -103,7 +105,7 @@ void print_report(std::ostream& os, const erad2450::CycleResult& r, const vehicl
   os << "  loss energy per class:";
   for (const auto& [cls, Wh] : r.class_energy_Wh) os << fmt::format(" {} {:.2f} Wh ({:.1f} %)", cls, Wh, 100.0 * r.class_share.at(cls));
   os << "\n";
-  if (r.gearbox == "map") os << "  (map-based gearbox: one loss table, no split into mesh/churning/bearings/seals)\n";
+  if (r.gearbox == thermal::GearboxVariant::Map) os << "  (map-based gearbox: one loss table, no split into mesh/churning/bearings/seals)\n";
   if (!o.quiet) {
     os << "  loss energy per source:\n";
     for (std::size_t k = 0; k < r.loss_columns.size(); ++k)
@@ -134,7 +136,7 @@ void print_report(std::ostream& os, const erad2450::CycleResult& r, const vehicl
 // What the pictures need: the traces per loss class, the temperatures, the shares, the classification.
 vehicle::CyclePlotData plot_data(const erad2450::CycleResult& r) {
   vehicle::CyclePlotData pd;
-  pd.title = fmt::format("{}, {} gearbox", cycle_title(r.cycle), r.gearbox);
+  pd.title = fmt::format("{}, {} gearbox", cycle_title(r.cycle), thermal::to_string(r.gearbox));
   pd.time_s = r.time_s;
   pd.v_ref_kmh = r.trace("v_ref_kmh");
   pd.v_kmh = r.trace("v_kmh");
@@ -160,7 +162,7 @@ nlohmann::json summary_json(const erad2450::CycleResult& r, const vehicle::Drive
   nlohmann::json j;
   j["cycle"] = r.cycle;
   j["cycle_source"] = cycle.source;
-  j["gearbox"] = r.gearbox;
+  j["gearbox"] = thermal::to_string(r.gearbox);
   j["duration_s"] = r.duration_s;
   j["distance_km"] = r.distance_km;
   j["cycle_distance_km"] = r.cycle_distance_km;
@@ -225,7 +227,6 @@ nlohmann::json summary_json(const erad2450::CycleResult& r, const vehicle::Drive
 // The command's options as vehicle options; --set NAME=VALUE and --gearbox are checked here.
 erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
   erad2450::VehicleOptions vo;
-  vo.gearbox = o.gearbox;
   vo.ambient_C = o.ambient_C;
   vo.start_temp_C = o.ambient_C;
   vo.output_interval_s = o.interval_s;
@@ -241,9 +242,8 @@ erad2450::VehicleOptions vehicle_options(const CycleCommandOptions& o) {
     const auto [name, value] = parse_name_value(kv, "--set");
     vo.parameters[name] = value;
   }
-  if (o.gearbox == "map" && !o.loss_table.empty()) vo.loss_table = thermal::read_loss_table(o.loss_table);
-  if (o.gearbox != "map" && o.gearbox != "physical")
-    throw InputError(fmt::format("--gearbox: '{}' is not one of physical, map", o.gearbox));
+  vo.gearbox = thermal::parse_gearbox_variant(o.gearbox, "--gearbox");
+  if (vo.gearbox == thermal::GearboxVariant::Map && !o.loss_table.empty()) vo.loss_table = thermal::read_loss_table(o.loss_table);
   return vo;
 }
 

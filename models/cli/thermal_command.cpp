@@ -16,6 +16,7 @@
 #include "models/gearbox/gearbox_bench.h"
 #include "models/gearbox/gearbox_spec.h"
 #include "models/thermal/bench_programme.h"
+#include "models/thermal/gearbox_variant.h"
 #include "models/thermal/loss_table.h"
 #include "models/thermal/thermal_bench.h"
 
@@ -59,9 +60,10 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
   thermal::ThermalBenchOptions bo;
   bo.input_lag_s = o.lag_s;
   bo.ambient_C = o.ambient_C;
+  const thermal::GearboxVariant variant = thermal::parse_gearbox_variant(o.gearbox, "--gearbox");
   std::unique_ptr<thermal::ThermalBench> bench;
   std::string gearbox_text = "physical gearbox (every loss at the temperature of the part it heats)";
-  if (o.gearbox == "map") {
+  if (variant == thermal::GearboxVariant::Map) {
     Table3D table = [&] {
       if (!o.loss_table.empty()) return thermal::read_loss_table(o.loss_table);
       gearbox::GearboxBench map_bench(spec);
@@ -73,10 +75,8 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
     gearbox_text = fmt::format("map-based gearbox ({})", o.loss_table.empty() ? "loss table generated from the model" : o.loss_table);
     bench = std::make_unique<thermal::ThermalBench>(
         spec, [table, ratio](System& s) { return thermal::build_map_gearbox(s, ratio, table); }, run, bo);
-  } else if (o.gearbox == "physical") {
-    bench = std::make_unique<thermal::ThermalBench>(spec, run, bo);
   } else {
-    throw InputError(fmt::format("--gearbox: '{}' is not one of physical, map", o.gearbox));
+    bench = std::make_unique<thermal::ThermalBench>(spec, run, bo);
   }
   const thermal::ThermalRunResult r = bench->simulate();
 
@@ -124,7 +124,7 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
   if (!o.json.empty()) {
     nlohmann::json j;
     j["run"] = o.run.empty() ? "bundled programme" : o.run;
-    j["gearbox"] = o.gearbox;
+    j["gearbox"] = thermal::to_string(variant);
     j["duration_s"] = run.duration_s();
     j["oil_temp_max_C"] = r.oil_temp_max_C;
     j["oil_temp_end_C"] = r.oil_temp_end_C;

@@ -2,9 +2,12 @@
 //
 //   cycle v_ref, a_ref (central difference), slope -> Driver -> VehicleControlUnit (series regeneration)
 //   EMachine -> rotor Inertia (0.072 kg m2) -> gearbox (physical, or map-based; both with the thermal network)
-//   -> output TorqueSensor -> OpenDifferential -> SideShaft (x2) -> PowerSensor -> RigidWheel rear (x2) -> body
+//   -> output TorqueSensor -> OpenDifferential -> SideShaft (x2) -> PowerSensor -> Tyre rear (x2) -> body
 //   front RigidWheel (x2): braked only; a WheelBrake on every hub; Battery fed with EMachine.P_el
 //   thermal network (steel, oil, housing, ambient 25 degC), started at 25 degC; splash speed = gearbox input speed.
+// Assembled from its parts (models/vehicle/): the gearbox with its thermal network, the cycle signals, the wheels
+// and brakes, the drive line, the driver and VCU, the battery, the balance meters. They add their components to
+// the model's own scope, not to subsystems, so the names stay "vehicle.<component>" (vehicle.side_shaft_l.phi).
 //
 // Every term of the energy balance is an integrator state (models/vehicle/energy_meters.h), so the balance
 //   battery = battery loss + machine loss + gearbox loss heat + side-shaft damping + brakes + rolling/aero
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "components/vehicle/battery.h"
 #include "components/vehicle/vehicle_body.h"
 #include "lib/grid_table.h"
 #include "lib/model.h"
@@ -24,15 +28,26 @@
 #include "models/gearbox/gearbox_builder.h"
 #include "models/gearbox/gearbox_spec.h"
 #include "models/thermal/gearbox_thermal_network.h"
+#include "models/thermal/gearbox_variant.h"
+#include "models/vehicle/balance_meters.h"
+#include "models/vehicle/cycle_signals.h"
 #include "models/vehicle/drive_cycle.h"
+#include "models/vehicle/driveline.h"
+#include "models/vehicle/driver_and_vcu.h"
 #include "models/vehicle/dwell_classification.h"
+#include "models/vehicle/stored_energy.h"
+#include "models/vehicle/vehicle_gearbox.h"
+#include "models/vehicle/wheels_and_brakes.h"
 #include "solver/transient_solver.h"
 
 namespace edrive::erad2450 {
 
+using thermal::GearboxVariant;
+
 struct VehicleOptions {
-  std::string gearbox = "physical";   // "physical" (every loss at its part's temperature) | "map" (3-D loss table)
-  std::optional<Table3D> loss_table;  // for "map": the table (default: generated from the gearbox, ~0.35 s)
+  // Physical: every loss at its part's temperature; Map: the 3-D loss table.
+  GearboxVariant gearbox = GearboxVariant::Physical;
+  std::optional<Table3D> loss_table;  // for Map: the table (default: generated from the gearbox, ~0.35 s)
   double ambient_C = 25.0;            // issue 7: start and ambient temperature 25 degC
   double start_temp_C = 25.0;
   double output_interval_s = 0.5;     // output grid (post-processing and traces); the solver steps freely
@@ -61,11 +76,11 @@ struct VehicleOptions {
   // Parameter values set after assembly (full names, e.g. "vehicle.side_shaft_l.d"), for studies and checks.
   std::map<std::string, double> parameters;
   TransientOptions solver = default_solver_options();
-  // Absolute tolerances per unknown the cycle runs use unless `solver` sets them (see the .cpp for why).
+  // Absolute tolerances per unknown the cycle runs use unless `solver` sets them
+  // (Erad2450Vehicle::default_absolute_tolerances(), models/erad2450/vehicle_solver_settings.cpp for why).
   // false: none of them; every unknown then uses solver.atol x nominal (or solver.absolute_tolerances), e.g. for
   // a tolerance study (`edrive cycle --atol`).
   bool apply_default_absolute_tolerances = true;
-  static std::map<std::string, double> default_absolute_tolerances();
   // Absolute tolerances per unit [in that unit] for the unknowns neither `solver` nor the list above names
   // (TransientOptions::unit_absolute_tolerances; a unit `solver` already sets keeps its value).
   static std::map<std::string, double> default_unit_tolerances();
@@ -98,7 +113,8 @@ struct EnergyTerms {
 };
 
 struct CycleResult {
-  std::string cycle, gearbox;
+  std::string cycle;
+  GearboxVariant gearbox = GearboxVariant::Physical;
   double duration_s = 0.0;
   std::vector<double> time_s;
   // Time series at the output samples (name -> values), written to the traces CSV in this order.
@@ -130,64 +146,67 @@ class Erad2450Vehicle {
  public:
   Erad2450Vehicle(const gearbox::GearboxSpec& spec, const vehicle::DriveCycle& cycle, const VehicleOptions& options = {});
 
+  // Solver options (vehicle_solver_settings.cpp), the run, then the post-processing of the traces, losses,
+  // figures and the energy balance.
   CycleResult simulate();
 
   Model& model() { return model_; }
   const Model& model() const { return model_; }
-  const gearbox::GearboxParts& gearbox() const { return parts_; }
-  const thermal::ThermalNodes& thermal_nodes() const { return nodes_; }
+  const gearbox::GearboxParts& gearbox() const { return gearbox_.parts; }
+  const thermal::ThermalNodes& thermal_nodes() const { return gearbox_.nodes; }
   const vehicle::DriveCycle& cycle() const { return cycle_; }
   const VehicleOptions& options() const { return options_; }
-  double ratio() const { return parts_.ratio; }
+  double ratio() const { return gearbox_.parts.ratio; }
   // Start state: temperatures at the start temperature, every speed consistent with v_start.
   std::vector<double> initial_state() const;
   std::vector<double> output_times() const;
   // Kinetic energy of every inertia (body, wheels, rotor, gearbox shafts) and the side shafts' spring energy at a state.
-  double kinetic_energy_J(const double* y) const;
-  double spring_energy_J(const double* y) const;
+  double kinetic_energy_J(const double* y) const { return stored_.kinetic_J(y); }
+  double spring_energy_J(const double* y) const { return stored_.spring_J(y); }
   // The energy terms from the start to output sample s of a run.
   EnergyTerms energy_terms(const Result& r, std::size_t s) const;
   // Effective mass 2 E_kin / v^2 of the rolling vehicle (all inertias referred to the body) [kg].
   double effective_mass_kg() const;
+  // Absolute tolerances by unknown (full names, from the components built), see vehicle_solver_settings.cpp.
+  std::map<std::string, double> default_absolute_tolerances() const;
+  // options().solver with the default tolerances and the step cap applied.
+  TransientOptions solver_options() const;
 
   // Names of the unknowns the post-processing reads (full names).
   struct Names {
     std::string v, v_ref, a_ref, slope, out_torque, machine_tau, machine_P_el, T_regen, T_demand, accelerate, brake;
     std::string F_roll, F_aero, F_slope, hub_power_l, hub_power_r, wheel_F[4];
     double wheel_F_sign[4] = {-1, -1, -1, -1};  // propulsive force on the body = sign * wheel_F
-    std::string e_battery, e_batt_loss, e_machine, e_gearbox, e_shaft, e_brake_front, e_brake_rear, e_road, e_slope,
-        e_discharge, e_regen, e_wheel_drive, e_wheel_brake, distance, heat_to_ambient, e_slip;
-    // Kinetic work meters: (metered body's inertia or mass parameter, the meter's copy of it, the meter's state).
-    struct KineticMeter {
-      std::string body_parameter, meter_parameter, work;
-    };
-    std::vector<KineticMeter> e_kinetic;
+    std::string heat_to_ambient;
+    vehicle::BalanceMeters meters;            // the energy meters' states
     std::string machine_speed, output_speed;  // "<port>.w" across names
   };
   const Names& names() const { return names_; }
 
  private:
-  // 1/2 k (factor y[column])^2 with k = parameter `parameter`: an inertia's, mass's or spring's stored energy.
-  struct QuadraticTerm {
-    int column;
-    double factor;
-    int parameter;
-  };
-  void collect_stored_energy_terms();
-  double stored_energy_J(const std::vector<QuadraticTerm>& terms, const double* y) const;
-  std::vector<QuadraticTerm> kinetic_terms_, spring_terms_;
-  mutable std::map<std::string, int> meter_columns_;  // meter name -> result column (-1: meter absent), filled on first use
+  void validate_inputs() const;
+  void build();
+  void collect_names(const vehicle::CycleSignals& signals, const vehicle::DriverAndVcu& controls);
+  // Every speed of the drive line and the wheels at the body speed v [m/s] (into y, by the ports' factors).
+  void set_rolling_speeds(std::vector<double>& y, double v) const;
+  Result run();
+  // Post-processing steps, each adding its part to `out` (vehicle_cycle_result.cpp).
+  void add_signal_traces(CycleResult& out) const;
+  void add_temperature_and_loss_traces(CycleResult& out) const;
+  void add_tracking_and_means(CycleResult& out) const;
+  void add_energy_balance(CycleResult& out) const;
 
- public:
-
- private:
   Model model_;
   gearbox::GearboxSpec spec_;
   vehicle::DriveCycle cycle_;
   VehicleOptions options_;
-  gearbox::GearboxParts parts_;
-  thermal::ThermalNodes nodes_;
+  vehicle::VehicleGearbox gearbox_;
+  vehicle::WheelsAndBrakes wheels_;
+  vehicle::Driveline driveline_;
+  const Driver* driver_ = nullptr;  // nullptr with machine_off
+  vehicle::StoredEnergy stored_;
   Names names_;
+  mutable std::map<std::string, int> meter_columns_;  // meter name -> result column (-1: meter absent), filled on first use
   double T_start_K_ = 298.15;
   double v_start_m_s_ = 0.0;
 };

@@ -48,7 +48,7 @@ class ProductIntegrator final : public Element<ProductIntegrator> {
 };
 
 // The meter takes no torque (force); J (m) must equal the inertia's (mass's) value: the vehicle model copies it
-// before each run.
+// before each run (models/vehicle/kinetic_work_meters.h).
 class KineticWorkMeter final : public Element<KineticWorkMeter> {
  public:
   enum class Motion { Rotary, Translational };
@@ -58,6 +58,7 @@ class KineticWorkMeter final : public Element<KineticWorkMeter> {
   RotaryPort flange;          // Motion::Rotary
   TranslationalPort road;     // Motion::Translational
   SignalOutput E;             // work done on the inertia since the start [J]
+  ParamRef inertia() const { return J_; }  // the copy of the body's J (m)
 
   template <class S>
   void residual(const LocalView<S>& v, LocalResidual<S>& r) const {

@@ -17,8 +17,8 @@ void run(benchmark::State& state, const std::string& gearbox, double rtol = 0.0)
   const auto spec = edrive::gearbox::read_gearbox_spec(kModels + "/erad2450/erad2450.json");
   const auto cycle = edrive::vehicle::load_drive_cycle("wltc", kModels);
   edrive::erad2450::VehicleOptions o;
-  o.gearbox = gearbox;
-  if (gearbox == "map") o.loss_table = edrive::erad2450::generate_vehicle_loss_table(spec);
+  o.gearbox = edrive::thermal::parse_gearbox_variant(gearbox, "gearbox");
+  if (o.gearbox == edrive::thermal::GearboxVariant::Map) o.loss_table = edrive::erad2450::generate_vehicle_loss_table(spec);
   if (rtol > 0.0) o.solver.rtol = rtol;
   double kinetic_error = 0;
   double steps = 0, unknowns = 0, loss_Wh = 0;

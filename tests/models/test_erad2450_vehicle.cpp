@@ -3,6 +3,7 @@
 // physical vs map-based gearbox, bad cycle input, and the `edrive cycle` command.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -46,17 +47,17 @@ const vehicle::DriveCycle& wltc() {
 }
 
 // The WLTC runs are shared by the tests (one physical, one map-based: ~1 s each).
-const CycleResult& wltc_run(const std::string& gearbox) {
-  static std::map<std::string, std::unique_ptr<CycleResult>> runs;
+const CycleResult& wltc_run(GearboxVariant gearbox) {
+  static std::map<GearboxVariant, std::unique_ptr<CycleResult>> runs;
   auto& slot = runs[gearbox];
   if (!slot) {
     VehicleOptions o;
     o.gearbox = gearbox;
-    if (gearbox == "map") o.loss_table = loss_table();
+    if (gearbox == GearboxVariant::Map) o.loss_table = loss_table();
     Erad2450Vehicle car(spec(), wltc(), o);
     slot = std::make_unique<CycleResult>(car.simulate());
     std::printf("[ WLTC %s ] %d unknowns, %ld steps, wall %.3f s; distance %.4f km, RMS error %.3f km/h, loss %.2f Wh, oil max %.2f C\n",
-                gearbox.c_str(), slot->unknowns, slot->stats.steps, slot->wall_s, slot->distance_km, slot->speed_rms_error_kmh,
+                thermal::to_string(gearbox).c_str(), slot->unknowns, slot->stats.steps, slot->wall_s, slot->distance_km, slot->speed_rms_error_kmh,
                 slot->loss_energy_Wh, slot->oil_temp_max_C);
   }
   return *slot;
@@ -123,7 +124,7 @@ TEST(CycleDwell, CellsSumToTheTrapezoidAndSplitDriveFromCoast) {
 // --- vehicle on the WLTC -------------------------------------------------------------------------------------------
 
 TEST(Erad2450Vehicle, WltcKinematicsDistanceAndTracking) {
-  const auto& r = wltc_run("physical");
+  const auto& r = wltc_run(GearboxVariant::Physical);
   // Mean wheel speed from the cycle: 23 266 m / 1800 s / 0.336 m = 38.468 rad/s = 367.35 rpm (x 30/pi).
   const double n_hand = wltc().distance_km() * 1000.0 / wltc().duration_s() / 0.336 * 30.0 / std::numbers::pi;
   EXPECT_NEAR(n_hand, 367.35, 0.05);
@@ -136,7 +137,7 @@ TEST(Erad2450Vehicle, WltcKinematicsDistanceAndTracking) {
 }
 
 TEST(Erad2450Vehicle, WltcEnergyBalanceClosesWithEveryTermReported) {
-  const auto& e = wltc_run("physical").energy;
+  const auto& e = wltc_run(GearboxVariant::Physical).energy;
   std::printf("[ WLTC balance, kJ ] battery %.4f (discharge %.4f, regen %.4f) = batt loss %.4f + machine %.4f + gearbox %.4f + "
               "shafts %.5f + brakes %.4f/%.4f + road %.4f + tyre slip %.4f + slope %.4f + kinetic %.5f + spring %.6f; residual %.3e (%.2e)\n",
               e.battery_J / 1e3, e.battery_discharge_J / 1e3, e.battery_regen_J / 1e3, e.battery_loss_J / 1e3, e.machine_loss_J / 1e3,
@@ -163,7 +164,7 @@ TEST(Erad2450Vehicle, WltcEnergyBalanceClosesWithEveryTermReported) {
   // gearbox shafts' lie beyond the hubs); the tyre slip power is drawn at the rear hubs too. It closes to the
   // balance's own tolerance, 1e-4 of the discharge (seen: 0.28 kJ = 1.5e-5, the residual above); leaving out
   // the slip (117 kJ) or the kinetic work (13.3 kJ) is 7e-4 of it or more.
-  const Result& raw = wltc_run("physical").raw;
+  const Result& raw = wltc_run(GearboxVariant::Physical).raw;
   double dKE_body_wheels = 0.0;
   for (const char* body : {"body", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"})
     dKE_body_wheels += raw.final_value(fmt::format("vehicle.e_kinetic_{}.E", body));
@@ -188,7 +189,7 @@ TEST(Erad2450Vehicle, KineticChangeOfATraceEndingAtSpeedIsHalfMeffVSquared) {
   for (int t = 0; t <= 15; ++t) csv += fmt::format("{},{}\n", t, t <= 10 ? 3.6 * t : 36.0);
   const vehicle::DriveCycle c = vehicle::load_drive_cycle(write_temp("ramp_to_36.csv", csv), kModels);
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   Erad2450Vehicle car(spec(), c, o);
   const CycleResult r = car.simulate();
@@ -206,7 +207,7 @@ TEST(Erad2450Vehicle, KineticChangeOfATraceEndingAtSpeedIsHalfMeffVSquared) {
 }
 
 TEST(Erad2450Vehicle, WltcRegenerationRespectsEveryLimit) {
-  const auto& r = wltc_run("physical");
+  const auto& r = wltc_run(GearboxVariant::Physical);
   const auto& n_m = r.trace("machine_speed_rpm");
   const auto& tau = r.trace("machine_torque_Nm");
   const auto& T_regen = r.trace("T_regen_wheel_Nm");
@@ -235,8 +236,8 @@ TEST(Erad2450Vehicle, WltcRegenerationRespectsEveryLimit) {
 }
 
 TEST(Erad2450Vehicle, MapAndPhysicalGearboxWithinThreePercentOnTheWltc) {
-  const auto& p = wltc_run("physical");
-  const auto& m = wltc_run("map");
+  const auto& p = wltc_run(GearboxVariant::Physical);
+  const auto& m = wltc_run(GearboxVariant::Map);
   std::printf("[ WLTC ] loss physical %.3f Wh, map %.3f Wh (%+.2f %%); oil max %.2f / %.2f C\n", p.loss_energy_Wh, m.loss_energy_Wh,
               100.0 * (m.loss_energy_Wh / p.loss_energy_Wh - 1.0), p.oil_temp_max_C, m.oil_temp_max_C);
   EXPECT_NEAR(m.loss_energy_Wh / p.loss_energy_Wh, 1.0, 0.03);
@@ -256,12 +257,12 @@ TEST(Erad2450Vehicle, CycleErrorsFallWithTheTolerance) {
   // < 3e-4, the kinetic integration error falls below 1e-4, and the balance closes to the library's 1e-6
   // standard (measured 3.5e-8; 4e-6 at the default rtol 1e-4).
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   o.solver.rtol = 1e-6;
   Erad2450Vehicle car(spec(), wltc(), o);
   const CycleResult ref = car.simulate();
-  const CycleResult& def = wltc_run("map");
+  const CycleResult& def = wltc_run(GearboxVariant::Map);
   std::printf("[ WLTC map rtol 1e-6 ] %ld steps, wall %.3f s, loss %.4f Wh (default %.4f Wh, %+.2e), kinetic error %.2e (default %.2e), "
               "balance %.2e (default %.2e)\n",
               ref.stats.steps, ref.wall_s, ref.loss_energy_Wh, def.loss_energy_Wh, def.loss_energy_Wh / ref.loss_energy_Wh - 1.0,
@@ -304,7 +305,7 @@ TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
   EXPECT_DOUBLE_EQ(c.min_sample_interval_s(), 1.0);
   EXPECT_NEAR(c.distance_km(), 0.05, 1e-12);
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   Erad2450Vehicle car(spec(), c, o);
   const CycleResult r = car.simulate();
@@ -313,12 +314,43 @@ TEST(Erad2450Vehicle, ShortTripBetweenLongStopsIsDriven) {
   EXPECT_LT(r.energy.relative_error, 1e-4);
 }
 
+TEST(Erad2450Vehicle, PartsKeepTheNamesAndMeterEveryStoringBody) {
+  // The vehicle is assembled from its parts (models/vehicle/) into the model's own scope: the names the results,
+  // the tolerances and --set use stay "vehicle.<component>". A kinetic work meter sits on every component that
+  // reports kinetic energy storage: body, 4 wheels, rotor and the physical gearbox's shafts.
+  Erad2450Vehicle car(spec(), short_trip(), VehicleOptions{});
+  int storing = 0;
+  for (const auto& c : car.model().components()) storing += c->kinetic_energy_storage() ? 1 : 0;
+  const auto& meters = car.names().meters.kinetic;
+  EXPECT_EQ(static_cast<int>(meters.size()), storing);
+  EXPECT_GT(storing, 6);  // + the gearbox shafts
+  std::vector<std::string> works;
+  for (const auto& k : meters) works.push_back(k.work);
+  EXPECT_EQ(works.front().rfind("vehicle.e_kinetic_gearbox_shaft_", 0), 0u) << works.front();  // the gearbox comes first
+  for (const char* body : {"body", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr", "rotor"})
+    EXPECT_NE(std::find(works.begin(), works.end(), fmt::format("vehicle.e_kinetic_{}.E", body)), works.end()) << body;
+  // The tolerances by name, taken from the components built, are the documented ones (docs/vehicle.md).
+  std::map<std::string, double> expected;
+  for (const char* n : {"vehicle.side_shaft_l.phi", "vehicle.side_shaft_r.phi"}) expected[n] = 1e-4;
+  for (const char* n : {"vehicle.driver.A", "vehicle.driver.B", "vehicle.driver.x_i", "vehicle.driver.accelerate", "vehicle.driver.brake",
+                        "vehicle.brake_fl.z", "vehicle.brake_fr.z", "vehicle.brake_rl.z", "vehicle.brake_rr.z"})
+    expected[n] = 1e-3;
+  expected["vehicle.machine.tau_lag"] = 0.313;
+  for (const char* n : {"vehicle.brake_front_power.y", "vehicle.brake_rear_power.y", "vehicle.side_shaft_damping.y", "vehicle.hub_power.y",
+                        "vehicle.tyre_slip_power.y"})
+    expected[n] = 0.1;
+  EXPECT_EQ(car.default_absolute_tolerances(), expected);
+  EXPECT_EQ(car.names().v, "vehicle.body.v");
+  EXPECT_EQ(car.names().wheel_F[2], "vehicle.wheel_rl.F_x");
+  EXPECT_EQ(car.names().machine_speed, "vehicle.rotor.flange_a.w");
+}
+
 TEST(Erad2450Vehicle, OneAbsoluteToleranceForAllReplacesTheDefaults) {
   // `edrive cycle --atol`: with apply_default_absolute_tolerances = false every unknown uses atol x nominal. At the
   // default atol 1e-8 that is the tight setting the per-name and per-unit defaults relax (docs/vehicle.md "Solver
   // settings"), so the same trip takes more steps and drives the same distance.
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   Erad2450Vehicle relaxed(spec(), short_trip(), o);
   const CycleResult r0 = relaxed.simulate();
@@ -340,7 +372,7 @@ TEST(Erad2450Vehicle, CruiseTractiveForceEqualsRoadLoadByHand) {
   // F_roll = 0.0086 * 2500 * 9.81 cos a = 210.81 N, F_aero = 0.5 * 1.18 * 0.35 * 2.65 * 22.222^2 = 270.24 N,
   // F_slope = 2500 * 9.81 sin a = 735.42 N; total 1216.47 N.
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   o.output_interval_s = 1.0;
   Erad2450Vehicle car(spec(), vehicle::constant_speed_cycle(80.0, 120.0, 3.0), o);
@@ -374,7 +406,7 @@ TEST(Erad2450Vehicle, CoastDownFrom100KmhMatchesAHandIntegration) {
   // torque is 0, the output carries only the drag torque, ~7 N m, whose mesh loss is < 1 W) and the oil temperature
   // of the run, solved at 5 speeds over 80..100 km/h and interpolated linearly in v.
   VehicleOptions o;
-  o.gearbox = "map";
+  o.gearbox = GearboxVariant::Map;
   o.loss_table = loss_table();
   o.machine_off = true;
   o.v_start_kmh = 100.0;
