@@ -1,5 +1,7 @@
 // The post-processing of a vehicle run into its CycleResult: the signal traces, the temperatures and losses per
 // source and class with the dwell classification, the tracking and mean figures, and the energy balance.
+#include "models/erad2450/erad2450_vehicle.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,7 +9,6 @@
 
 #include "lib/error.h"
 #include "lib/units.h"
-#include "models/erad2450/erad2450_vehicle.h"
 
 namespace edrive::erad2450 {
 

@@ -1,8 +1,9 @@
 // The vehicle's solver settings (docs/vehicle.md "Solver settings"): the default options, the absolute tolerances
 // by unknown (named through the components the vehicle built) and by unit, and the step cap.
+#include "models/erad2450/erad2450_vehicle.h"
+
 #include <algorithm>
 
-#include "models/erad2450/erad2450_vehicle.h"
 #include "models/vehicle/handle_names.h"
 
 namespace edrive::erad2450 {
