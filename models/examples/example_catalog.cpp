@@ -14,29 +14,18 @@
 
 namespace edrive::models {
 
-namespace {
-// Result columns: the unknowns, then the quadratures (lib/result.h).
-int result_column(const Model& model, const std::string& name) {
-  const auto& q = model.quadratures();
-  for (std::size_t j = 0; j < q.size(); ++j)
-    if (q[j].name == name) return model.size() + static_cast<int>(j);
-  return model.index_of(name);  // throws ModelError naming it if it is no unknown either
-}
-}  // namespace
-
 void ExampleModel::add_column(const std::string& name, const std::vector<std::pair<std::string, double>>& terms,
                               double offset) {
   ExampleColumn c;
   c.name = name;
   c.offset = offset;
   for (const auto& [var, factor] : terms) {
-    // A port's across value (any port of a node or kinematic cluster, with its speed ratio), an own unknown, or a
-    // quadrature (an angle integrator nothing reads): as a column of the run's Result.
+    // A port's across value (any port of a node or kinematic cluster, with its speed ratio) or an own unknown.
     std::pair<int, double> resolved{-1, 0.0};
     try {
       resolved = model.across(var);
     } catch (const ModelError&) {
-      resolved = {result_column(model, var), 1.0};
+      resolved = {model.index_of(var), 1.0};
     }
     c.terms.emplace_back(resolved.first, factor * resolved.second);
   }
