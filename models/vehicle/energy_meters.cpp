@@ -6,8 +6,8 @@ namespace edrive::vehicle {
 
 SignSplitIntegrator::SignSplitIntegrator(const ComponentContext& ctx, double nominal) : Element(ctx) {
   u = signal_input("u", "1");
-  pos = integral_output("pos", "1", nominal);
-  neg = integral_output("neg", "1", nominal);
+  pos = signal_output("pos", "1", nominal, 0.0, VarKind::Differential);
+  neg = signal_output("neg", "1", nominal, 0.0, VarKind::Differential);
 }
 
 std::string SignSplitIntegrator::type_name() const { return "SignSplitIntegrator"; }
@@ -15,7 +15,7 @@ std::string SignSplitIntegrator::type_name() const { return "SignSplitIntegrator
 ProductIntegrator::ProductIntegrator(const ComponentContext& ctx, double nominal) : Element(ctx) {
   u1 = signal_input("u1", "1");
   u2 = signal_input("u2", "1");
-  y = integral_output("y", "1", nominal);
+  y = signal_output("y", "1", nominal, 0.0, VarKind::Differential);
 }
 
 std::string ProductIntegrator::type_name() const { return "ProductIntegrator"; }
@@ -29,7 +29,7 @@ KineticWorkMeter::KineticWorkMeter(const ComponentContext& ctx, Motion motion, d
     road = translational_port("road");
     J_ = parameter("m", "kg", inertia, Range::non_negative(), "mass of the metered body (copied from it)");
   }
-  E = integral_output("E", "J", nominal);
+  E = signal_output("E", "J", nominal, 0.0, VarKind::Differential);
 }
 
 std::string KineticWorkMeter::type_name() const { return "KineticWorkMeter"; }

@@ -1,4 +1,4 @@
-// Energy meters for the vehicle's energy balance (issue 7): integral outputs (IDAS quadratures), so every term is integrated by
+// Energy meters for the vehicle's energy balance (issue 7): integrator states, so every term is integrated by
 // the DAE solver to its tolerance instead of a quadrature of output samples.
 //   SignSplitIntegrator   dE_pos/dt = max(u, 0),  dE_neg/dt = max(-u, 0)   (e.g. battery discharge / regeneration)
 //   ProductIntegrator     dE/dt = u1 u2                                    (e.g. slope force x speed)
