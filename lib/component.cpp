@@ -143,12 +143,6 @@ SignalOutput Component::signal_output(const std::string& name, const std::string
   return h;
 }
 
-SignalOutput Component::integral_output(const std::string& name, const std::string& unit, double nominal, double start) {
-  SignalOutput out = signal_output(name, unit, nominal, start, VarKind::Differential);
-  vars_.at(static_cast<std::size_t>(ports_.at(static_cast<std::size_t>(out.index)).own_var)).integral = true;
-  return out;
-}
-
 LoadInput Component::load_input(const std::string& name) {
   return {signal_input(name + ".radial", "N", 1000.0), signal_input(name + ".axial", "N", 1000.0)};
 }

@@ -36,7 +36,6 @@ struct VariableInfo {
   VarKind kind = VarKind::Algebraic;
   double nominal = 1.0;  // scale for tolerances and structural probing
   double start = 0.0;    // initial value (fixed for differential unknowns, a guess for algebraic ones)
-  bool integral = false;  // an integral output (Component::integral_output): a quadrature if nothing reads it
 };
 
 struct PortInfo {
@@ -204,11 +203,6 @@ class Component {
   // a differential output (a filter state) writes its own equation into r[out].
   SignalOutput signal_output(const std::string& name, const std::string& unit, double nominal = 1.0,
                              double start = 0.0, VarKind kind = VarKind::Algebraic);
-  // An output that integrates a rate the component computes (an energy meter, E = integral of P dt). Write its row
-  // as r[out] = v.der(out) - rate, with a rate that does not read the output. If no input reads it, the assembly
-  // takes it out of the DAE and IDAS integrates it as a quadrature (outside the Newton iteration, with its own
-  // error control; Model::quadratures()); else it is a differential unknown like any filter state.
-  SignalOutput integral_output(const std::string& name, const std::string& unit, double nominal = 1.0, double start = 0.0);
   LoadInput load_input(const std::string& name);
   LoadOutput load_output(const std::string& name);
   // Two physical ports of one component that are the same node (a rigid body's two flanges).

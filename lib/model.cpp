@@ -225,10 +225,6 @@ void Model::build_nodes_and_indices() {
     if (!nc->port(ni).start && p.start) np = g;
   }
   across_alias_.clear();
-  quadratures_.clear();
-  quadrature_info_.clear();
-  std::set<int> read_outputs;  // global ids of the signal outputs some input reads
-  for (const auto& [in, out] : signal_source_) read_outputs.insert(out);
 
   for (auto& cp : components_) {
     Component& c = *cp;
@@ -248,10 +244,6 @@ void Model::build_nodes_and_indices() {
       const SlotInfo& si = c.slots()[static_cast<std::size_t>(s)];
       if (si.kind == SlotKind::OwnVariable) {
         const VariableInfo& v = c.variables()[static_cast<std::size_t>(si.index)];
-        if (v.integral && is_quadrature(c, si.index, read_outputs)) {
-          quadrature_info_.push_back({c.name() + "." + v.name, v.unit, v.nominal, v.start, true});
-          continue;  // the slot reads 0 (the rate must not depend on it); its row is the rate
-        }
         L.col_of_slot[static_cast<std::size_t>(s)] = static_cast<int>(unknowns_.size());
         unknowns_.push_back({c.name() + "." + v.name, v.unit, v.nominal, v.start, v.kind == VarKind::Differential});
       } else if (si.kind == SlotKind::PortAcross) {
@@ -307,13 +299,6 @@ void Model::build_nodes_and_indices() {
         }
         L.row_of_local[static_cast<std::size_t>(r)] = row;
       } else {
-        if (ri.kind == RowKind::SignalOut) {
-          const PortInfo& out = c.port(ri.index);
-          if (c.variables()[static_cast<std::size_t>(out.own_var)].integral && is_quadrature(c, out.own_var, read_outputs)) {
-            quadratures_.push_back({&c, r});
-            continue;  // out of the DAE: IDAS integrates the rate this row gives
-          }
-        }
         L.row_of_local[static_cast<std::size_t>(r)] = static_cast<int>(equations_.size());
         equations_.push_back({c.name() + "." + ri.name});
       }
@@ -412,9 +397,7 @@ void Model::build_patterns() {
 double Model::slot_start(const Component& c, int s) const {
   const ComponentLayout& L = c.layout();
   const int col = L.col_of_slot[static_cast<std::size_t>(s)];
-  if (col >= 0) return unknowns_[static_cast<std::size_t>(col)].start;
-  const int param = L.param_of_slot[static_cast<std::size_t>(s)];
-  return param >= 0 ? params_.value(param) : 0.0;  // a sink's temperature, or a quadrature's (unread) value
+  return col >= 0 ? unknowns_[static_cast<std::size_t>(col)].start : params_.value(L.param_of_slot[static_cast<std::size_t>(s)]);
 }
 
 double Model::slot_nominal(const Component& c, int s) const {
@@ -529,15 +512,7 @@ void Model::assemble_impl(bool check) {
   eliminate_implicit_heat_sinks();
   build_nodes_and_indices();
   build_patterns();
-  if (!quadratures_.empty() && std::none_of(unknowns_.begin(), unknowns_.end(), [](const UnknownInfo& u) { return u.differential; })) {
-    // IDAS's quadrature error control misjudges a DAE without differential unknowns (measured: errors 1e3 x the
-    // tolerance): such a model integrates its meters as ordinary unknowns.
-    quadratures_allowed_ = false;
-    build_nodes_and_indices();
-    build_patterns();
-  }
   if (check) check_structure();
-  check_integral_forms();
   build_flat_layout();
   std::size_t max_local = 0;
   for (const auto& c : components_)
@@ -579,7 +554,7 @@ void Model::gather(const Component& c, const double* y, const double* yp, double
   const ComponentLayout& L = c.layout();
   for (std::size_t s = 0; s < L.col_of_slot.size(); ++s) {
     const int col = L.col_of_slot[s];
-    ly[s] = col >= 0 ? L.factor_of_slot[s] * y[col] : L.param_of_slot[s] >= 0 ? params_.value(L.param_of_slot[s]) : 0.0;
+    ly[s] = col >= 0 ? L.factor_of_slot[s] * y[col] : params_.value(L.param_of_slot[s]);
     lyp[s] = col >= 0 ? L.factor_of_slot[s] * yp[col] : 0.0;
   }
 }
@@ -629,7 +604,7 @@ void Model::gather(const FlatComponent& e, const double* y, const double* yp, do
   }
   for (int k = e.fixed_begin; k < e.fixed_begin + e.fixed_count; ++k) {
     const FixedSlot& fs = flat_fixed_[static_cast<std::size_t>(k)];
-    ly[fs.slot] = fs.param >= 0 ? params_.data()[fs.param] : 0.0;
+    ly[fs.slot] = params_.data()[fs.param];
     lyp[fs.slot] = 0.0;
   }
 }
@@ -724,58 +699,7 @@ double Model::flow_into(const detail::PortHandle& port, double t, const double* 
 double Model::local_value(const detail::PortHandle& port, const double* y) const {
   const ComponentLayout& L = port.owner->layout();
   const auto s = static_cast<std::size_t>(port.slot);
-  if (L.col_of_slot[s] >= 0) return L.factor_of_slot[s] * y[L.col_of_slot[s]];
-  if (L.param_of_slot[s] >= 0) return params_.value(L.param_of_slot[s]);
-  throw ModelError(fmt::format("'{}.{}' is integrated as a quadrature: read it from the run's Result",
-                               port.owner->name(), port.owner->port(port.index).name));
-}
-
-// An integral output becomes a quadrature if no input reads it (its value then enters no equation).
-bool Model::is_quadrature(const Component& c, int var_index, const std::set<int>& read_outputs) const {
-  if (!quadratures_allowed_) return false;
-  for (const PortInfo& p : c.ports())
-    if (p.kind == PortKind::SignalOutput && p.own_var == var_index) return read_outputs.count(p.global_id) == 0;
-  return false;
-}
-
-void Model::quadrature_rates(double t, const double* y, const double* yp, double* rates) const {
-  double* buf = scratch_.data();
-  const Component* evaluated = nullptr;
-  for (std::size_t k = 0; k < quadratures_.size(); ++k) {
-    const Component& c = *quadratures_[k].owner;
-    const ComponentLayout& L = c.layout();
-    const std::size_t ns = L.col_of_slot.size();
-    if (&c != evaluated) {  // a component's quadratures are consecutive: one evaluation gives all their rates
-      gather(c, y, yp, buf, buf + ns);
-      c.local_residual(t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base, buf + 2 * ns);
-      evaluated = &c;
-    }
-    rates[k] = -buf[2 * ns + static_cast<std::size_t>(quadratures_[k].row)];  // r = der(out) - rate, der(out) read as 0
-  }
-}
-
-// The integral form r = der(out) - rate, which quadrature_rates() relies on: d r / d der(out) = 1, d r / d out = 0.
-void Model::check_integral_forms() const {
-  std::vector<double> ly, lyp, jyp;
-  for (const Quadrature& q : quadratures_) {
-    const Component& c = *q.owner;
-    const std::size_t ns = static_cast<std::size_t>(c.num_slots());
-    const std::size_t nr = static_cast<std::size_t>(c.num_rows());
-    ly.assign(ns, 0.0);
-    lyp.assign(ns, 0.0);
-    jyp.assign(ns * nr, 0.0);
-    for (std::size_t s = 0; s < ns; ++s) ly[s] = slot_start(c, static_cast<int>(s));
-    const PortInfo& out = c.port(c.rows()[static_cast<std::size_t>(q.row)].index);
-    std::vector<double> jy(ns * nr, 0.0);
-    c.local_jacobian(0.0, ly.data(), lyp.data(), params_.data() + c.layout().param_base, modes_.data() + c.layout().mode_base,
-                     0.0, 1.0, jyp.data());
-    c.local_jacobian(0.0, ly.data(), lyp.data(), params_.data() + c.layout().param_base, modes_.data() + c.layout().mode_base,
-                     1.0, 0.0, jy.data());
-    const std::size_t k = static_cast<std::size_t>(q.row) * ns + static_cast<std::size_t>(out.slot);
-    if (jyp[k] != 1.0 || jy[k] != 0.0)
-      throw ModelError(fmt::format("component '{}' ({}): integral output '{}' must be written r[out] = der(out) - rate "
-                                   "(d r/d der(out) = {}, d r/d out = {})", c.name(), c.type_name(), out.name, jyp[k], jy[k]));
-  }
+  return L.col_of_slot[s] >= 0 ? L.factor_of_slot[s] * y[L.col_of_slot[s]] : params_.value(L.param_of_slot[s]);
 }
 
 void Model::eliminated_values(double t, const double* y, const double* yp, double* out) const {
@@ -794,9 +718,6 @@ double Model::value_of(const std::string& name, const double* y, const double* y
     eliminated_values(t, y, yp, values.data());
     return values[k];
   }
-  for (const auto& q : quadrature_info_)
-    if (q.name == name)
-      throw ModelError(fmt::format("'{}' is integrated as a quadrature over a run: read it from the run's Result", name));
   throw ModelError(fmt::format("model '{}' has no unknown or eliminated variable '{}'", prefix_, name));
 }
 

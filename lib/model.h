@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -73,13 +72,6 @@ class Model : public System {
   const std::vector<UnknownInfo>& eliminated() const { return eliminated_; }
   // Their values at a state, in the order of eliminated(). y' may be nullptr (zeros: a steady state).
   void eliminated_values(double t, const double* y, const double* yp, double* out) const;
-  // The integral outputs no input reads (energy meters, Component::integral_output): not unknowns of the DAE but
-  // IDAS quadratures, integrated outside the Newton iteration with their own error control. Their names, units,
-  // nominals and start values; a run's Result has them after the unknowns.
-  const std::vector<UnknownInfo>& quadratures() const { return quadrature_info_; }
-  int num_quadratures() const { return static_cast<int>(quadrature_info_.size()); }
-  // Their rates dq/dt at a state, in the order of quadratures().
-  void quadrature_rates(double t, const double* y, const double* yp, double* rates) const;
   // An unknown's or an eliminated variable's value at a state by name; throws ModelError if neither.
   double value_of(const std::string& name, const double* y, const double* yp = nullptr, double t = 0.0) const;
 
@@ -154,8 +146,6 @@ class Model : public System {
   double slot_start(const Component& c, int slot) const;    // start value of the unknown (or parameter) a slot reads
   double slot_nominal(const Component& c, int slot) const;  // its nominal; 0 for a parameter slot
   double flow_at(const Component& c, int port, double t, const double* y, const double* yp) const;
-  bool is_quadrature(const Component& c, int var_index, const std::set<int>& read_outputs) const;
-  void check_integral_forms() const;
   void check_structure() const;
   void gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const;
   void build_flat_layout();
@@ -221,14 +211,6 @@ class Model : public System {
   std::vector<ImplicitSink> sinks_;
   std::vector<int> sink_of_port_;  // global port id -> index into sinks_, or -1
   std::vector<UnknownInfo> eliminated_;
-  // A quadrature: the component and the local row (r = der(out) - rate) that gives its rate.
-  struct Quadrature {
-    const Component* owner;
-    int row;
-  };
-  std::vector<Quadrature> quadratures_;
-  std::vector<UnknownInfo> quadrature_info_;
-  bool quadratures_allowed_ = true;  // false for a model without differential unknowns (assemble_impl)
   SparsePattern pattern_;
   SparsePattern structural_;
   std::vector<int> row_match_;

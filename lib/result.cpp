@@ -9,11 +9,8 @@
 
 namespace edrive {
 
-Result::Result(const Model& model)
-    : model_(&model),
-      num_unknowns_(static_cast<std::size_t>(model.size())),
-      num_quadratures_(static_cast<std::size_t>(model.num_quadratures())) {
-  for (const auto* list : {&model.unknowns(), &model.quadratures(), &model.eliminated()}) {
+Result::Result(const Model& model) : model_(&model), num_unknowns_(static_cast<std::size_t>(model.size())) {
+  for (const auto* list : {&model.unknowns(), &model.eliminated()}) {
     for (const auto& u : *list) {
       names_.push_back(u.name);
       units_.push_back(u.unit);
@@ -26,20 +23,15 @@ void Result::reserve(std::size_t samples) {
   data_.reserve(samples * names_.size());
 }
 
-void Result::append(double t, const double* y, const double* yp, const double* q) {
+void Result::append(double t, const double* y, const double* yp) {
   times_.push_back(t);
   if (model_ == nullptr) {
     data_.insert(data_.end(), y, y + names_.size());
     return;
   }
   data_.insert(data_.end(), y, y + num_unknowns_);
-  if (num_quadratures_ > 0) {
-    if (q == nullptr) throw ModelError("Result::append: the model has quadratures, but no values were given");
-    data_.insert(data_.end(), q, q + num_quadratures_);
-  }
-  const std::size_t n_eliminated = names_.size() - num_unknowns_ - num_quadratures_;
-  data_.resize(data_.size() + n_eliminated);
-  model_->eliminated_values(t, y, yp, data_.data() + data_.size() - n_eliminated);
+  data_.resize(data_.size() + (names_.size() - num_unknowns_));
+  model_->eliminated_values(t, y, yp, data_.data() + data_.size() - (names_.size() - num_unknowns_));
     model_->count_warning_occasion(Occasion::OutputTime, [t] { return fmt::format("t = {:g} s", t); }, t, y);
 }
 

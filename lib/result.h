@@ -48,8 +48,7 @@ class Result {
   // Records the state y at output time t, with the variables the assembly eliminated (Model::eliminated(), computed
   // at (y, y'); y' may be nullptr: zeros), and counts the warnings that hold there (Model::count_warning_occasion):
   // a transient run's warnings are counted per output time, at the recorded state (not at the steps between).
-  // `q`: the model's quadratures at t (Model::quadratures(); nullptr if it has none).
-  void append(double t, const double* y, const double* yp = nullptr, const double* q = nullptr);
+  void append(double t, const double* y, const double* yp = nullptr);
   std::size_t num_samples() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<std::string>& names() const { return names_; }
@@ -57,7 +56,7 @@ class Result {
   int column_index(const std::string& name) const;  // throws ModelError if unknown
   std::vector<double> column(const std::string& name) const;
   double value(std::size_t sample, int column) const { return data_[sample * names_.size() + static_cast<std::size_t>(column)]; }
-  // All columns of one sample: the model's unknowns in order, then its quadratures, then its eliminated variables.
+  // All columns of one sample: the model's unknowns in order, then its eliminated variables.
   const double* row(std::size_t sample) const { return data_.data() + sample * names_.size(); }
   double final_value(const std::string& name) const;
   // Writes "time [s],name [unit],..." then one line per sample. Throws InputError naming the path.
@@ -69,8 +68,7 @@ class Result {
  private:
   const Model* model_ = nullptr;
   std::vector<std::string> names_, units_;
-  std::size_t num_unknowns_ = 0;     // the model's unknowns come first in every row,
-  std::size_t num_quadratures_ = 0;  // then its quadratures, then the eliminated variables
+  std::size_t num_unknowns_ = 0;  // the model's unknowns come first in every row
   std::vector<double> times_;
   std::vector<double> data_;  // row-major: sample x column
 };

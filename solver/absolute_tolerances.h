@@ -10,10 +10,7 @@
 namespace edrive {
 
 // One tolerance per unknown, in the unknown's own unit. Throws ModelError for a tolerance that is not
-// positive and finite, or a name the model has no unknown or quadrature of.
+// positive and finite, or a name the model has no unknown of.
 std::vector<double> absolute_tolerances(const Model& model, const TransientOptions& options);
-// The same rules for the model's quadratures (Model::quadratures(): the energy meters IDAS integrates outside
-// the DAE), for IDAQuadSVtolerances.
-std::vector<double> quadrature_absolute_tolerances(const Model& model, const TransientOptions& options);
 
 }  // namespace edrive

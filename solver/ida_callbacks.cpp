@@ -33,20 +33,6 @@ int ida_residual(realtype t, N_Vector y, N_Vector yp, N_Vector rr, void* user) {
   }
 }
 
-int ida_quadrature_rates(realtype t, N_Vector y, N_Vector yp, N_Vector rates, void* user) {
-  auto* cb = static_cast<IdaCallbackData*>(user);
-  try {
-    double* q = N_VGetArrayPointer(rates);
-    cb->model->quadrature_rates(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), q);
-    for (int i = 0; i < cb->model->num_quadratures(); ++i)
-      if (!std::isfinite(q[i])) return 1;  // recoverable
-    return 0;
-  } catch (...) {
-    cb->error = std::current_exception();
-    return -1;
-  }
-}
-
 int ida_jacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/, SUNMatrix J, void* user, N_Vector,
                  N_Vector, N_Vector) {
   auto* cb = static_cast<IdaCallbackData*>(user);

@@ -30,8 +30,6 @@ int ida_jacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, S
 // resS_j = F_y s_j + F_y' s_j' + dF/dp_j for all j.
 int ida_sensitivity_residual(int Ns, realtype t, N_Vector y, N_Vector yp, N_Vector r, N_Vector* yS, N_Vector* ypS,
                              N_Vector* resS, void* user, N_Vector, N_Vector, N_Vector);
-// dq/dt of the model's quadratures (Model::quadrature_rates).
-int ida_quadrature_rates(realtype t, N_Vector y, N_Vector yp, N_Vector rates, void* user);
 int ida_zero_crossings(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user);
 void ida_error_handler(int code, const char* module, const char* function, char* msg, void* user);
 

@@ -77,7 +77,6 @@ IdaSession::IdaSession(Model& model, const TransientOptions& options, double t0,
   create_vectors(y0, yp0);
   create_ida(t0);
   attach_klu_and_roots();
-  create_quadratures();
 }
 
 void IdaSession::create_vectors(const std::vector<double>& y0, const std::vector<double>& yp0) {
@@ -124,35 +123,6 @@ void IdaSession::attach_klu_and_roots() {
     check_sundials(IDASetNoInactiveRootWarn(ida_.get()), "IDASetNoInactiveRootWarn");
   }
 }
-
-// The energy meters leave the Newton iteration: IDAS integrates their rates with its own error control on them
-// (tolerances by name and unit as for the unknowns), and the step size still answers to their accuracy.
-void IdaSession::create_quadratures() {
-  nq_ = model_.num_quadratures();
-  if (nq_ == 0) return;
-  for (OwnedVector* v : {&q_, &atol_q_}) {
-    v->reset(N_VNew_Serial(nq_, ctx_.get()));
-    if (!*v) throw SolverError("cannot allocate the quadrature vectors");
-    use_optimised_serial_ops(v->get());
-  }
-  const auto& quads = model_.quadratures();
-  for (int k = 0; k < nq_; ++k) N_VGetArrayPointer(q_.get())[k] = quads[at(k)].start;
-  const auto atol = quadrature_absolute_tolerances(model_, options_);
-  std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(atol_q_.get()));
-  check_sundials(IDAQuadInit(ida_.get(), ida_quadrature_rates, q_.get()), "IDAQuadInit");
-  check_sundials(IDAQuadSVtolerances(ida_.get(), options_.rtol, atol_q_.get()), "IDAQuadSVtolerances");
-  check_sundials(IDASetQuadErrCon(ida_.get(), SUNTRUE), "IDASetQuadErrCon");
-}
-
-// The quadratures at t from IDAS's interpolant; before the first step of a (re)start q_ holds them already.
-void IdaSession::load_quadratures(double t) {
-  if (nq_ == 0) return;
-  long steps = 0;
-  check_sundials(IDAGetNumSteps(ida_.get(), &steps), "IDAGetNumSteps");
-  if (steps > 0) check_sundials(IDAGetQuadDky(ida_.get(), t, 0, q_.get()), "IDAGetQuadDky");
-}
-
-const double* IdaSession::quadratures() const { return nq_ > 0 ? N_VGetArrayPointer(q_.get()) : nullptr; }
 
 // ---- Forward sensitivities (opt-in: nothing of this runs without enable_sensitivities()) ----
 
@@ -217,7 +187,7 @@ void IdaSession::start(const std::vector<double>& output_times) {
   recheck_modes(t_first_output, ev, Occasion::initial_event_iteration);
   if (!ev.components.empty()) result_.events.push_back(std::move(ev));
   result_.reserve(output_times.size() + 1);
-  result_.append(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), quadratures());
+  result_.append(t_, N_VGetArrayPointer(y_.get()));
   if (ns_ > 0) append_sensitivities(t_);
 }
 
@@ -295,8 +265,7 @@ void IdaSession::on_first_step_error_fail() {
 }
 
 void IdaSession::record_output(double t_out) {
-  load_quadratures(t_out);
-  result_.append(t_out, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), quadratures());
+  result_.append(t_out, N_VGetArrayPointer(y_.get()));
   if (ns_ > 0) {
     double t_s = t_out;
     check_sundials(IDAGetSens(ida_.get(), &t_s, yS_.get()), "IDAGetSens");
@@ -338,10 +307,8 @@ void IdaSession::calc_ic(double t_out, Occasion occasion) {
 
 // IDAReInit at the current time and state. It resets IDAS's counters: they are added to the result first.
 void IdaSession::restart_ida() {
-  load_quadratures(t_);  // they continue through the restart
   accumulate_stats();
   check_sundials(IDAReInit(ida_.get(), t_, y_.get(), yp_.get()), "IDAReInit");
-  if (nq_ > 0) check_sundials(IDAQuadReInit(ida_.get(), q_.get()), "IDAQuadReInit");
   last_start_t_ = t_;
   if (ns_ > 0) {
     // Continuous s through the restart; IDACalcIC makes its algebraic part consistent. At an event the jump of s

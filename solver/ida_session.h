@@ -72,9 +72,6 @@ class IdaSession {
   void create_vectors(const std::vector<double>& y0, const std::vector<double>& yp0);
   void create_ida(double t0);
   void attach_klu_and_roots();
-  void create_quadratures();
-  void load_quadratures(double t);
-  const double* quadratures() const;
   void create_sensitivity_vectors(const SensitivityOptions& options);
   void init_idas_sensitivities(const std::vector<int>& params, const SensitivityOptions& options);
   void check_sensitivity_call(int flag, const char* what) const;
@@ -117,9 +114,6 @@ class IdaSession {
   OwnedMatrix jacobian_;
   OwnedLinearSolver klu_;
   OwnedVectorArray yS_, ypS_;
-  // The model's quadratures (energy meters; none: nq_ = 0), integrated by IDAS beside the DAE.
-  int nq_ = 0;
-  OwnedVector q_, atol_q_;
   IdaMemory ida_;
 };
 

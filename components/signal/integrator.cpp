@@ -8,7 +8,7 @@ namespace edrive {
 Integrator::Integrator(const ComponentContext& ctx, double k, double y_start, double nominal) : Element(ctx) {
   k_ = parameter("k", "1", k, Range::any(), "gain");
   u = signal_input("u", "1");
-  y = integral_output("y", "1", nominal, y_start);  // a quadrature when nothing reads it (Model::quadratures)
+  y = signal_output("y", "1", nominal, y_start, VarKind::Differential);
 }
 
 std::string Integrator::type_name() const { return "Integrator"; }
