@@ -187,7 +187,7 @@ void IdaSession::start(const std::vector<double>& output_times) {
   recheck_modes(t_first_output, ev, Occasion::initial_event_iteration);
   if (!ev.components.empty()) result_.events.push_back(std::move(ev));
   result_.reserve(output_times.size() + 1);
-  result_.append(t_, N_VGetArrayPointer(y_.get()));
+  result_.append(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
   if (ns_ > 0) append_sensitivities(t_);
 }
 
@@ -265,7 +265,7 @@ void IdaSession::on_first_step_error_fail() {
 }
 
 void IdaSession::record_output(double t_out) {
-  result_.append(t_out, N_VGetArrayPointer(y_.get()));
+  result_.append(t_out, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
   if (ns_ > 0) {
     double t_s = t_out;
     check_sundials(IDAGetSens(ida_.get(), &t_s, yS_.get()), "IDAGetSens");
