@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "lib/batch_evaluation.h"
 #include "lib/dual.h"
 #include "lib/local_view.h"
 #include "lib/parameter_set.h"
@@ -122,6 +123,9 @@ class Component {
   // Evaluation on local arrays (slot values, parameter block, mode block).
   virtual void local_residual(double t, const double* y, const double* yp, const double* p, const int* modes,
                               double* r) const = 0;
+  // The local residuals of `count` components of this one type (items[k].component all are), each gathered from
+  // the flat layout: one virtual call per type and model evaluation (lib/batch_evaluation.h).
+  virtual void batch_residual(const BatchArgs& args, const FlatSlots* items, int count) const = 0;
   // Dense local Jacobian d r / d slot with y seeded by cy and y' seeded by cyp: out[i * num_slots + s].
   virtual void local_jacobian(double t, const double* y, const double* yp, const double* p, const int* modes,
                               double cy, double cyp, double* out) const = 0;
@@ -266,6 +270,20 @@ class Element : public Component {
     LocalView<double> v{t, y, yp, p, modes};
     LocalResidual<double> res{r, y};
     static_cast<const Derived*>(this)->residual(v, res);
+  }
+
+  void batch_residual(const BatchArgs& args, const FlatSlots* items, int count) const override {
+    for (int k = 0; k < count; ++k) {
+      const FlatSlots& e = items[k];
+      double* ly = args.buf;
+      double* lyp = args.buf + e.num_slots;
+      args.gather(e, ly, lyp);
+      double* r = args.local_r + e.row_begin;
+      for (int i = 0; i < e.num_rows; ++i) r[i] = 0.0;
+      LocalView<double> v{args.t, ly, lyp, args.params + e.param_base, args.modes + e.mode_base};
+      LocalResidual<double> res{r, ly};
+      static_cast<const Derived*>(e.component)->residual(v, res);
+    }
   }
 
   // Right-sized duals: one pass of SmallDual covers a component of up to 4 slots, larger ones take passes of

@@ -5,6 +5,8 @@
 #include <new>
 #include <random>
 #include <set>
+#include <typeindex>
+#include <typeinfo>
 
 #include <btf.h>
 #include <fmt/format.h>
@@ -575,9 +577,10 @@ void Model::build_flat_layout() {
       if (L.jac_pos[k] >= 0) flat_jac_.push_back({static_cast<int>(k), L.jac_pos[k], L.factor_of_slot[k % ns]});
     for (std::size_t s = 0; s < ns; ++s)
       if (L.col_of_slot[s] < 0) flat_fixed_.push_back({static_cast<int>(s), L.param_of_slot[s]});
-    flat_.push_back({cp.get(), static_cast<int>(flat_cols_.size()), static_cast<int>(ns), static_cast<int>(flat_rows_.size()),
-                     static_cast<int>(L.row_of_local.size()), jac_begin, static_cast<int>(flat_jac_.size()) - jac_begin,
-                     L.param_base, L.mode_base, fixed_begin, static_cast<int>(flat_fixed_.size()) - fixed_begin});
+    const FlatSlots slots{cp.get(), static_cast<int>(flat_cols_.size()), static_cast<int>(ns), static_cast<int>(flat_rows_.size()),
+                          static_cast<int>(L.row_of_local.size()), L.param_base, L.mode_base, fixed_begin,
+                          static_cast<int>(flat_fixed_.size()) - fixed_begin};
+    flat_.push_back({slots, jac_begin, static_cast<int>(flat_jac_.size()) - jac_begin});
     // A parameter slot gathers y[0] * 0 and is then overwritten (keeps the gather loop free of branches).
     for (std::size_t s = 0; s < ns; ++s) flat_cols_.push_back(std::max(L.col_of_slot[s], 0));
     for (std::size_t s = 0; s < ns; ++s) flat_factors_.push_back(L.col_of_slot[s] >= 0 ? L.factor_of_slot[s] : 0.0);
@@ -593,31 +596,42 @@ void Model::build_flat_layout() {
   for (std::size_t k = 0; k < flat_rows_.size(); ++k)
     if (flat_rows_[k] >= 0) row_source_[static_cast<std::size_t>(next[static_cast<std::size_t>(flat_rows_[k])]++)] = static_cast<int>(k);
   flat_local_r_.assign(flat_rows_.size(), 0.0);
+  group_by_type();
 }
 
-void Model::gather(const FlatComponent& e, const double* y, const double* yp, double* ly, double* lyp) const {
-  const int* col = flat_cols_.data() + e.slot_begin;
-  const double* f = flat_factors_.data() + e.slot_begin;
-  for (int s = 0; s < e.num_slots; ++s) {
-    ly[s] = f[s] * y[col[s]];
-    lyp[s] = f[s] * yp[col[s]];
+// Types in the order they first appear, each type's components in model order (the row sums keep model order,
+// so the grouping changes no result).
+void Model::group_by_type() {
+  std::vector<std::type_index> types;
+  std::vector<std::vector<FlatSlots>> members;
+  for (const FlatComponent& e : flat_) {
+    const std::type_index type(typeid(*e.slots.component));
+    const auto it = std::find(types.begin(), types.end(), type);
+    const auto k = static_cast<std::size_t>(it - types.begin());
+    if (it == types.end()) {
+      types.push_back(type);
+      members.emplace_back();
+    }
+    members[k].push_back(e.slots);
   }
-  for (int k = e.fixed_begin; k < e.fixed_begin + e.fixed_count; ++k) {
-    const FixedSlot& fs = flat_fixed_[static_cast<std::size_t>(k)];
-    ly[fs.slot] = params_.data()[fs.param];
-    lyp[fs.slot] = 0.0;
+  batch_items_.clear();
+  batch_groups_.clear();
+  for (const auto& group : members) {
+    batch_groups_.emplace_back(static_cast<int>(batch_items_.size()), static_cast<int>(group.size()));
+    batch_items_.insert(batch_items_.end(), group.begin(), group.end());
   }
+}
+
+BatchArgs Model::batch_args(double t, const double* y, const double* yp) const {
+  return {t, y, yp, flat_cols_.data(), flat_factors_.data(), flat_fixed_.data(), params_.data(), modes_.data(),
+          flat_local_r_.data(), scratch_.data()};
 }
 
 void Model::residual(double t, const double* y, const double* yp, double* F) const {
-  double* buf = scratch_.data();
-  double* local_r = flat_local_r_.data();
-  for (const FlatComponent& e : flat_) {
-    double* ly = buf;
-    double* lyp = buf + e.num_slots;
-    gather(e, y, yp, ly, lyp);
-    e.component->local_residual(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, local_r + e.row_begin);
-  }
+  const BatchArgs args = batch_args(t, y, yp);
+  for (const auto& [begin, count] : batch_groups_)
+    batch_items_[static_cast<std::size_t>(begin)].component->batch_residual(args, batch_items_.data() + begin, count);
+  const double* local_r = flat_local_r_.data();
   // F_i = sum of its sources in component order (the same sum, in the same order, as adding them one by one).
   const std::size_t n = equations_.size();
   const int* ptr = row_source_ptr_.data();
@@ -631,14 +645,15 @@ void Model::residual(double t, const double* y, const double* yp, double* F) con
 
 void Model::jacobian(double t, const double* y, const double* yp, double cj, double* data) const {
   std::fill(data, data + pattern_.nnz(), 0.0);
-  double* buf = scratch_.data();
+  const BatchArgs args = batch_args(t, y, yp);
   for (const FlatComponent& e : flat_) {
-    const int ns = e.num_slots;
-    double* ly = buf;
-    double* lyp = buf + ns;
-    double* lj = buf + 2 * ns;
-    gather(e, y, yp, ly, lyp);
-    e.component->local_jacobian(t, ly, lyp, params_.data() + e.param_base, modes_.data() + e.mode_base, 1.0, cj, lj);
+    const int ns = e.slots.num_slots;
+    double* ly = args.buf;
+    double* lyp = ly + ns;
+    double* lj = ly + 2 * ns;
+    args.gather(e.slots, ly, lyp);
+    e.slots.component->local_jacobian(t, ly, lyp, params_.data() + e.slots.param_base, modes_.data() + e.slots.mode_base,
+                                      1.0, cj, lj);
     const JacobianEntry* entry = flat_jac_.data() + e.jac_begin;
     for (int k = 0; k < e.jac_count; ++k) data[entry[k].pos] += entry[k].factor * lj[entry[k].local];
   }

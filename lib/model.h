@@ -149,26 +149,25 @@ class Model : public System {
   void check_structure() const;
   void gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const;
   void build_flat_layout();
+  void group_by_type();
 
   // Every component's layout copied into contiguous arrays at assembly, in component order, for the
   // residual/Jacobian loops: they then read one stream instead of three heap vectors per component
   // (docs/performance.md "Where the time goes").
   struct FlatComponent {
-    const Component* component;
-    int slot_begin, num_slots, row_begin, num_rows, jac_begin, jac_count, param_base, mode_base;
-    int fixed_begin, fixed_count;  // slots that read a parameter (an eliminated sink's temperature)
+    FlatSlots slots;
+    int jac_begin, jac_count;
   };
   // One local Jacobian entry that is in the pattern: local index i * num_slots + s, CSC position, slot factor.
   struct JacobianEntry {
     int local, pos;
     double factor;
   };
-  // A slot that reads a parameter instead of an unknown.
-  struct FixedSlot {
-    int slot, param;
-  };
-  void gather(const FlatComponent& e, const double* y, const double* yp, double* ly, double* lyp) const;
+  BatchArgs batch_args(double t, const double* y, const double* yp) const;
   std::vector<FlatComponent> flat_;
+  // The components grouped by type, each group [begin, begin + count) of batch_items_ (Model::residual).
+  std::vector<FlatSlots> batch_items_;
+  std::vector<std::pair<int, int>> batch_groups_;
   std::vector<int> flat_cols_, flat_rows_;
   std::vector<JacobianEntry> flat_jac_;
   std::vector<FixedSlot> flat_fixed_;

@@ -11,7 +11,7 @@
 //                       solve step is made of, to locate the framework's overhead
 //
 // A custom main runs them with a capturing ConsoleReporter and prints, from the same run, the
-// framework / hand-coded wall-time ratio at N = 100 (target <= 1.5) and the scaling exponent
+// framework / hand-coded wall-time ratio at N = 100 (target <= 1.15) and N = 10000 (<= 1.3), and the scaling exponent (<= 1.05)
 // log(t_10000 / t_100) / log(100) of the framework's solve. Run with `make bench` (or ./edrive_bench; the usual
 // --benchmark_filter etc. flags work, the summary lists what was run).
 #include <benchmark/benchmark.h>
@@ -35,7 +35,10 @@ namespace {
 constexpr double kStop = 1.0;
 constexpr double kInterval = 0.01;
 constexpr int kBaselineN = 100;  // the ratio is taken here
-constexpr double kRatioTarget = 1.5;
+// Issue 15's figures: ratio at N = 100 and at N = 10000, and the exponent of the framework's solve time.
+constexpr double kRatioTarget = 1.15;
+constexpr double kLargeRatioTarget = 1.3;
+constexpr double kExponentTarget = 1.05;
 // "About 1e-5": at rtol 1e-6 / atol 1e-8 either solution is ~1.3e-5 (N = 10: up to 2.5e-5) away from an
 // rtol 1e-10 reference at t = 1 s, and round-off differences between the two residuals/Jacobians (the
 // framework's pattern also holds explicit zeros) let the step sequences drift apart, so they differ by about that.
@@ -411,12 +414,18 @@ void print_summary(const CapturingReporter& rep) {
   if (fw && hc) {
     const double ratio = fw->seconds / hc->seconds;
     std::printf("\nframework / hand-coded wall-time ratio at N = %d: %.3f (median repetitions; fastest repetitions "
-                "%.3f; CPU time %.3f) -- target <= %.1f: %s\n",
+                "%.3f; CPU time %.3f) -- target <= %.2f: %s\n",
                 kBaselineN, ratio, fw_min->seconds / hc_min->seconds, fw->cpu_seconds / hc->cpu_seconds, kRatioTarget,
                 ratio <= kRatioTarget ? "met" : "NOT met");
   } else {
     std::printf("\nframework / hand-coded ratio at N = %d: not measured (needs BM_ChainSolve/%d and BM_HandCoded/%d)\n",
                 kBaselineN, kBaselineN, kBaselineN);
+  }
+  const auto fw_large = rep.median("BM_ChainSolve", 10000), hc_large = rep.median("BM_HandCoded", 10000);
+  if (fw_large && hc_large) {
+    const double ratio = fw_large->seconds / hc_large->seconds;
+    std::printf("framework / hand-coded wall-time ratio at N = 10000: %.3f (CPU time %.3f) -- target <= %.2f: %s\n", ratio,
+                fw_large->cpu_seconds / hc_large->cpu_seconds, kLargeRatioTarget, ratio <= kLargeRatioTarget ? "met" : "NOT met");
   }
   auto exponent = [](const std::optional<S>& a, const std::optional<S>& b, auto time) {
     return std::log(time(*b) / time(*a)) / std::log(100.0);
@@ -427,6 +436,8 @@ void print_summary(const CapturingReporter& rep) {
                 "step %.3f, steps %.0f -> %.0f)\n",
                 exponent(a, b, [](const S& s) { return s.seconds; }), exponent(a, b, [](const S& s) { return s.cpu_seconds; }),
                 exponent(a, b, [](const S& s) { return s.seconds / s.steps; }), a->steps, b->steps);
+    std::printf("  -- target <= %.2f: %s\n", kExponentTarget,
+                exponent(a, b, [](const S& s) { return s.seconds; }) <= kExponentTarget ? "met" : "NOT met");
   } else {
     std::printf("scaling exponent: not measured (needs BM_ChainSolve/100 and /10000 in the same run)\n");
   }
