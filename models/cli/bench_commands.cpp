@@ -2,6 +2,7 @@
 #include "models/cli/cli_common.h"
 #include "models/cli/cycle_command.h"
 #include "models/cli/measured_input.h"
+#include "models/cli/shared_options.h"
 #include "models/cli/thermal_command.h"
 #include "models/cli/warning_report.h"
 
@@ -43,7 +44,7 @@ void add_common(CLI::App* c, CommonOptions& o) {
   c->add_option("--factors", o.factors, "calibration factors file written by `edrive calibrate`");
   c->add_option("--json", o.json, "write a JSON summary to this file");
   c->add_option("--plots", o.plots, "write pictures (PNG and SVG) into this directory");
-  c->add_flag("--quiet", o.quiet, "no tables on the terminal");
+  c->add_flag("--quiet", o.quiet, kQuietHelp);
 }
 
 std::unique_ptr<gearbox::GearboxBench> make_bench(const CommonOptions& o, const gearbox::GearboxSpec& spec) {
@@ -157,6 +158,20 @@ struct CalibrateOptions {
   bool allow_outside_rating = false;
 };
 
+// The fitted factors with their standard errors and correlations (left out by --quiet).
+void print_factor_table(const analysis::CalibrationResult& r, std::ostream& os) {
+  os << fmt::format("{:<10}{:>10}{:>12}\n", "class", "factor", "std. error");
+  for (std::size_t i = 0; i < r.classes.size(); ++i) os << fmt::format("{:<10}{:>10.3f}{:>12.3f}\n", r.classes[i], r.factors[i], r.standard_errors[i]);
+  os << "correlation between factors:\n" << fmt::format("{:<10}", "");
+  for (const auto& c : r.classes) os << fmt::format("{:>10}", c);
+  os << "\n";
+  for (std::size_t i = 0; i < r.classes.size(); ++i) {
+    os << fmt::format("{:<10}", r.classes[i]);
+    for (std::size_t k = 0; k < r.classes.size(); ++k) os << fmt::format("{:>10.3f}", r.correlation[i][k]);
+    os << "\n";
+  }
+}
+
 int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer = nullptr) {
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.common.model);
   WarningLog rows;
@@ -173,16 +188,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer
   const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
   os << fmt::format("calibration on {} ({} points, {} factors, {} iterations, {:.2f} s)\n", o.measured, m.points.size(),
                     r.classes.size(), r.iterations, wall);
-  os << fmt::format("{:<10}{:>10}{:>12}\n", "class", "factor", "std. error");
-  for (std::size_t i = 0; i < r.classes.size(); ++i) os << fmt::format("{:<10}{:>10.3f}{:>12.3f}\n", r.classes[i], r.factors[i], r.standard_errors[i]);
-  os << "correlation between factors:\n" << fmt::format("{:<10}", "");
-  for (const auto& c : r.classes) os << fmt::format("{:>10}", c);
-  os << "\n";
-  for (std::size_t i = 0; i < r.classes.size(); ++i) {
-    os << fmt::format("{:<10}", r.classes[i]);
-    for (std::size_t k = 0; k < r.classes.size(); ++k) os << fmt::format("{:>10.3f}", r.correlation[i][k]);
-    os << "\n";
-  }
+  if (!o.common.quiet) print_factor_table(r, os);
   for (const auto& w : r.warnings) os << "calibration warning: " << w << "\n";
   os << fmt::format("MAPE before {:.1f} %, after {:.1f} % (in sample)\n", r.mape_before_pct, r.mape_after_pct);
   nlohmann::json j = analysis::calibration_json(r);
@@ -264,7 +270,7 @@ int run_demo(const std::string& dir, std::ostream& os) {
 
 }  // namespace
 
-std::function<int()> add_bench_commands(CLI::App& app) {
+void add_bench_commands(CLI::App& app, CommandTable& table) {
   auto map_opts = std::make_shared<MapOptions>();
   auto* map = app.add_subcommand("map", "loss and efficiency map of a gearbox on its test bench (steady states)");
   add_common(map, map_opts->common);
@@ -294,13 +300,10 @@ std::function<int()> add_bench_commands(CLI::App& app) {
   auto* demo = app.add_subcommand("demo", "the bundled eRAD2450 case study: map, comparison, calibration, thermal run, WLTC");
   demo->add_option("--out-dir", *demo_dir, "directory for the demo's files")->capture_default_str();
 
-  return [=]() -> int {
-    if (map->parsed()) return run_map(*map_opts, std::cout);
-    if (cmp->parsed()) return run_compare(*cmp_opts, std::cout);
-    if (cal->parsed()) return run_calibrate(*cal_opts, std::cout);
-    if (demo->parsed()) return run_demo(*demo_dir, std::cout);
-    return -1;
-  };
+  table.add_with_quiet(map, [map_opts](std::ostream& os) { return run_map(*map_opts, os); });
+  table.add_with_quiet(cmp, [cmp_opts](std::ostream& os) { return run_compare(*cmp_opts, os); });
+  table.add_with_quiet(cal, [cal_opts](std::ostream& os) { return run_calibrate(*cal_opts, os); });
+  table.add(demo, [demo_dir](std::ostream& os) { return run_demo(*demo_dir, os); });
 }
 
 }  // namespace edrive::cli

@@ -3,9 +3,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/cli/command_table.h"
+
 namespace edrive::cli {
 
-// Adds the subcommands; the returned callback runs whichever of them was parsed (returns -1 if none).
-std::function<int()> add_bench_commands(CLI::App& app);
+// Adds the subcommands to the tool and their runs to `table`.
+void add_bench_commands(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli

@@ -1,6 +1,7 @@
 #include "models/cli/cycle_command.h"
 #include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
+#include "models/cli/shared_options.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -284,7 +285,7 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os, WarningLog* outer)
   return 0;
 }
 
-std::function<int()> add_cycle_command(CLI::App& app) {
+void add_cycle_command(CLI::App& app, CommandTable& table) {
   auto o = std::make_shared<CycleCommandOptions>();
   o->model = default_model();
   auto* c = app.add_subcommand("cycle", "the eRAD2450 SUV on a driving cycle: energies, gearbox losses per class, classification");
@@ -306,11 +307,8 @@ std::function<int()> add_cycle_command(CLI::App& app) {
                 "per-name and per-unit defaults, docs/vehicle.md \"Solver settings\")")
       ->check(CLI::PositiveNumber);
   c->add_option("--max-order", o->max_order, "highest BDF order of the solver (1..5)")->check(CLI::Range(1, 5));
-  c->add_flag("--quiet", o->quiet, "short report");
-  return [=]() -> int {
-    if (c->parsed()) return run_cycle(*o, std::cout);
-    return -1;
-  };
+  c->add_flag("--quiet", o->quiet, kQuietHelp);
+  table.add_with_quiet(c, [o](std::ostream& os) { return run_cycle(*o, os); });
 }
 
 }  // namespace edrive::cli

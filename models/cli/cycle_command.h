@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/cli/command_table.h"
+
 namespace edrive {
 class WarningLog;
 }
@@ -38,6 +40,6 @@ struct CycleCommandOptions {
 
 int run_cycle(const CycleCommandOptions& o, std::ostream& os, WarningLog* outer = nullptr);
 
-std::function<int()> add_cycle_command(CLI::App& app);
+void add_cycle_command(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli

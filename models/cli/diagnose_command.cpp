@@ -2,6 +2,7 @@
 #include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
 #include "models/cli/measured_input.h"
+#include "models/cli/shared_options.h"
 
 #include <chrono>
 #include <cmath>
@@ -246,15 +247,18 @@ void add_noise_options(CLI::App* c, diagnose::NoiseModel& n) {
 
 }  // namespace
 
-std::function<int()> add_diagnose_commands(CLI::App& app) {
+void add_diagnose_commands(CLI::App& app, CommandTable& table) {
   auto d = std::make_shared<DiagnoseOptions>();
   auto* diag = app.add_subcommand("diagnose", "which physical effect is missing: screening, selection, confounding, refit");
   diag->add_option("--measured", d->measured, "measured map (CSV; sigma_W column optional)")->capture_default_str();
   diag->add_option("--model", d->model, "gearbox data file")->capture_default_str();
   diag->add_option("--runs", d->runs, "bench temperature runs with a measured oil_temp_C column: the time-series diagnosis")
       ->delimiter(',');
-  diag->add_option("--sigma-K", d->sigma_K, "time series: noise of the measured oil temperature [K]")->capture_default_str();
-  diag->add_option("--effects", d->effects, "time series: candidate effect ids (default: loss and thermal catalogue)")->delimiter(',');
+  diag->add_option("--noise-K", d->sigma_K, std::string("time series: ") + kNoiseKHelp)->capture_default_str();
+  add_deprecated_alias(diag, "--sigma-K", "--noise-K", d->sigma_K);
+  diag->add_option("--effect", d->effects, "time series: candidate effect ID (repeatable or comma-separated; default: loss "
+                                           "and thermal catalogue)")->delimiter(',');
+  add_deprecated_alias(diag, "--effects", "--effect", d->effects)->delimiter(',');
   diag->add_option("--seed", d->seed, "seed of folds and bootstrap")->capture_default_str();
   diag->add_option("--folds", d->folds, "cross-validation folds")->capture_default_str();
   diag->add_option("--bootstrap", d->bootstrap, "bootstrap resamples")->capture_default_str();
@@ -262,7 +266,8 @@ std::function<int()> add_diagnose_commands(CLI::App& app) {
   diag->add_option("--nonlinear-trials", d->nonlinear_trials, "best candidates per step re-judged by a nonlinear refit")->capture_default_str();
   diag->add_flag("!--no-profile", d->profile, "intervals as beta +- 1.96 SE instead of profile likelihood");
   diag->add_option("--json", d->json, "JSON report");
-  diag->add_option("--csv", d->csv, "per-point table before/after");
+  diag->add_option("--out", d->csv, "per-point CSV before/after");
+  add_deprecated_alias(diag, "--csv", "--out", d->csv);
   diag->add_option("--plots", d->plots, "directory for deviation maps before/after");
   diag->add_option("--apply", d->apply, "write a copy of the data file with the accepted effects switched on");
   diag->add_flag("--allow-outside-rating", d->allow_outside_rating, kAllowOutsideRatingHelp);
@@ -272,18 +277,15 @@ std::function<int()> add_diagnose_commands(CLI::App& app) {
   auto* syn = app.add_subcommand("synthesize", "synthetic measured map with hidden effects and seeded noise");
   syn->add_option("--model", s->model, "gearbox data file")->capture_default_str();
   syn->add_option("--out", s->out, "CSV output")->capture_default_str();
-  syn->add_option("--effect", s->effects, "hidden effect id=beta (repeatable)");
+  syn->add_option("--effect", s->effects, "hidden effect ID=VALUE, VALUE its beta (repeatable or comma-separated)")->delimiter(',');
   syn->add_option("--temps", s->temps, "oil temperatures")->delimiter(',')->capture_default_str();
   syn->add_option("--drop", s->drop, "share of cells dropped at random")->capture_default_str();
   syn->add_option("--seed", s->seed, "seed")->capture_default_str();
   syn->add_option("--bump", s->bump, "uncatalogued localised loss: speed_rpm,temp_C,amplitude")->delimiter(',');
   add_noise_options(syn, s->noise);
 
-  return [=]() -> int {
-    if (diag->parsed()) return run_diagnose(*d, std::cout);
-    if (syn->parsed()) return run_synthesize(*s, std::cout);
-    return -1;
-  };
+  table.add(diag, [d](std::ostream& os) { return run_diagnose(*d, os); });
+  table.add(syn, [s](std::ostream& os) { return run_synthesize(*s, os); });
 }
 
 }  // namespace edrive::cli

@@ -6,8 +6,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/cli/command_table.h"
+
 namespace edrive::cli {
 
-std::function<int()> add_diagnose_commands(CLI::App& app);
+void add_diagnose_commands(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli

@@ -1,7 +1,6 @@
 #include "models/cli/example_command.h"
 
 #include <chrono>
-#include <iostream>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -38,7 +37,7 @@ int run_example_command(const ExampleCommandOptions& o, std::ostream& os) {
   return 0;
 }
 
-void add_example_command(CLI::App& app) {
+void add_example_command(CLI::App& app, CommandTable& table) {
   auto options = std::make_shared<ExampleCommandOptions>();
   auto* cmd = app.add_subcommand("example", "run a bundled example model (Modelica Standard Library examples) and write its CSV");
   cmd->add_option("name", options->name, "example name (see --list)");
@@ -47,19 +46,7 @@ void add_example_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--stop", options->stop_s, "stop time [s] (default: the example's StopTime)")->check(CLI::PositiveNumber);
   cmd->add_flag("--list", options->list, "list the examples with their experiment settings");
-  cmd->callback([options]() {
-    int code = 0;
-    try {
-      code = run_example_command(*options, std::cout);
-    } catch (const Error& e) {
-      std::cerr << "edrive: error: " << e.what() << "\n";
-      code = 1;
-    } catch (const std::exception& e) {
-      std::cerr << "edrive: internal error: " << e.what() << "\n";
-      code = 2;
-    }
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  table.add(cmd, [options](std::ostream& os) { return run_example_command(*options, os); });
 }
 
 }  // namespace edrive::cli

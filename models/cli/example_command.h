@@ -6,9 +6,7 @@
 #include <ostream>
 #include <string>
 
-namespace CLI {
-class App;
-}
+#include "models/cli/command_table.h"
 
 namespace edrive::cli {
 
@@ -24,10 +22,7 @@ struct ExampleCommandOptions {
 // solver failure, unwritable file).
 int run_example_command(const ExampleCommandOptions& options, std::ostream& os);
 
-// Adds the `example` subcommand to the tool. It runs from its own callback: errors are printed as
-// "edrive: error: ..." and end the program with exit code 1 (through CLI::RuntimeError).
-void add_example_command(CLI::App& app);
+// Adds the `example` subcommand to the tool and its run to `table`.
+void add_example_command(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli
-
-using edrive::cli::add_example_command;

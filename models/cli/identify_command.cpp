@@ -1,6 +1,7 @@
 #include "models/cli/identify_command.h"
 #include "models/cli/warning_report.h"
 #include "models/cli/cli_common.h"
+#include "models/cli/shared_options.h"
 
 #include <iostream>
 #include <memory>
@@ -138,7 +139,7 @@ int run_synthesize_run(const SynthesizeRunOptions& o, std::ostream& os) {
   return 0;
 }
 
-std::function<int()> add_identify_commands(CLI::App& app) {
+void add_identify_commands(CLI::App& app, CommandTable& table) {
   auto io = std::make_shared<IdentifyCommandOptions>();
   io->model = default_model();
   auto* id = app.add_subcommand("identify", "fit the thermal network's heat-transfer coefficients (optionally the heat capacities) "
@@ -149,7 +150,8 @@ std::function<int()> add_identify_commands(CLI::App& app) {
   id->add_option("--start", io->start, "start values, in the order of the parameters (comma-separated)")->delimiter(',');
   id->add_option("--seed", io->seed, "seed of the further starts")->capture_default_str();
   id->add_option("--starts", io->starts, "number of starts (multi-start)")->capture_default_str()->check(CLI::Range(1, 1000));
-  id->add_option("--sigma", io->sigma_C, "measurement noise [K] (residual scale)")->capture_default_str()->check(CLI::PositiveNumber);
+  id->add_option("--noise-K", io->sigma_C, std::string(kNoiseKHelp) + " (residual scale)")->capture_default_str()->check(CLI::PositiveNumber);
+  add_deprecated_alias(id, "--sigma", "--noise-K", io->sigma_C, CLI::PositiveNumber);
   id->add_option("--ambient", io->ambient_C, "ambient [degC] for runs without an ambient_C column")->capture_default_str();
   id->add_flag("!--no-validate", io->validate, "skip the leave-one-run-out validation");
   id->add_option("--json", io->json, "write a JSON summary");
@@ -164,15 +166,13 @@ std::function<int()> add_identify_commands(CLI::App& app) {
   sr->add_option("--speed-scale", so->speed_scale, "scale on every speed")->capture_default_str();
   sr->add_option("--ambient", so->ambient_C, "ambient temperature [degC]")->capture_default_str();
   sr->add_option("--cycles", so->cycles, "number of 1700 s cycles")->capture_default_str()->check(CLI::PositiveNumber);
-  sr->add_option("--noise", so->noise_C, "standard deviation of the oil temperature noise [K]")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sr->add_option("--noise-K", so->noise_C, kNoiseKHelp)->capture_default_str()->check(CLI::NonNegativeNumber);
+  add_deprecated_alias(sr, "--noise", "--noise-K", so->noise_C, CLI::NonNegativeNumber);
   sr->add_option("--seed", so->seed, "noise seed")->capture_default_str();
   sr->add_option("--alpha", so->alpha, "true steel->oil, oil->housing, housing->ambient coefficients [W/(m2 K)]")->delimiter(',');
 
-  return [=]() -> int {
-    if (id->parsed()) return run_identify(*io, std::cout);
-    if (sr->parsed()) return run_synthesize_run(*so, std::cout);
-    return -1;
-  };
+  table.add(id, [io](std::ostream& os) { return run_identify(*io, os); });
+  table.add(sr, [so](std::ostream& os) { return run_synthesize_run(*so, os); });
 }
 
 }  // namespace edrive::cli

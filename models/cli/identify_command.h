@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/cli/command_table.h"
+
 namespace edrive::cli {
 
 struct IdentifyCommandOptions {
@@ -40,6 +42,6 @@ struct SynthesizeRunOptions {
 
 int run_synthesize_run(const SynthesizeRunOptions& o, std::ostream& os);
 
-std::function<int()> add_identify_commands(CLI::App& app);
+void add_identify_commands(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli

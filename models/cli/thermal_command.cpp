@@ -152,7 +152,7 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
   return 0;
 }
 
-std::function<int()> add_thermal_commands(CLI::App& app) {
+void add_thermal_commands(CLI::App& app, CommandTable& table) {
   auto to = std::make_shared<ThermalCommandOptions>();
   to->model = default_model();
   auto* th = app.add_subcommand("thermal", "bench temperature run of the gearbox with its thermal network");
@@ -183,24 +183,21 @@ std::function<int()> add_thermal_commands(CLI::App& app) {
   lt->add_option("--model", *lt_model, "gearbox data file")->capture_default_str();
   lt->add_option("--out", *lt_out, "CSV file")->capture_default_str();
 
-  return [=]() -> int {
-    if (th->parsed()) return run_thermal(*to, std::cout);
-    if (pr->parsed()) {
-      thermal::write_bench_run(thermal::bench_programme(*prog), *prog_out);
-      std::cout << "bench programme written to " << *prog_out << "\n";
-      return 0;
-    }
-    if (lt->parsed()) {
-      gearbox::GearboxBench bench(gearbox::read_gearbox_spec(*lt_model));
-      const auto grid = thermal::default_loss_table_grid();
-      const Table3D table = thermal::generate_loss_table(bench, grid);
-      thermal::write_loss_table(table, *lt_out);
-      std::cout << fmt::format("loss table ({} x {} x {} points, motor and generator) written to {}\n", grid.oil_temp_C.size(),
-                               grid.output_speed_rpm.size(), grid.output_torque_Nm.size(), *lt_out);
-      return 0;
-    }
-    return -1;
-  };
+  table.add(th, [to](std::ostream& os) { return run_thermal(*to, os); });
+  table.add(pr, [prog, prog_out](std::ostream& os) {
+    thermal::write_bench_run(thermal::bench_programme(*prog), *prog_out);
+    os << "bench programme written to " << *prog_out << "\n";
+    return 0;
+  });
+  table.add(lt, [lt_model, lt_out](std::ostream& os) {
+    gearbox::GearboxBench bench(gearbox::read_gearbox_spec(*lt_model));
+    const auto grid = thermal::default_loss_table_grid();
+    const Table3D table3d = thermal::generate_loss_table(bench, grid);
+    thermal::write_loss_table(table3d, *lt_out);
+    os << fmt::format("loss table ({} x {} x {} points, motor and generator) written to {}\n", grid.oil_temp_C.size(),
+                      grid.output_speed_rpm.size(), grid.output_torque_Nm.size(), *lt_out);
+    return 0;
+  });
 }
 
 }  // namespace edrive::cli

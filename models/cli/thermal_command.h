@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "models/cli/command_table.h"
+
 namespace edrive {
 class WarningLog;
 }
@@ -25,12 +27,11 @@ struct ThermalCommandOptions {
   std::string out;            // traces CSV
   std::string json;
   std::string plots;
-  bool quiet = false;
 };
 
 // Runs one thermal bench simulation and reports it (used by the CLI and the demo).
 int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* outer = nullptr);
 
-std::function<int()> add_thermal_commands(CLI::App& app);
+void add_thermal_commands(CLI::App& app, CommandTable& table);
 
 }  // namespace edrive::cli
