@@ -174,7 +174,7 @@ TEST(CliErrors, MeasuredRowOutsideTheRatingIsRefusedByEveryCommand) {
   expect_refusal(run("calibrate --measured " + m + " --factors-out " + out), why);
   expect_refusal(run("calibrate --validate " + m + " --factors-out " + out), why);
   EXPECT_FALSE(std::filesystem::exists(out));
-  expect_refusal(run("diagnose --measured " + m + " --csv " + out), why);
+  expect_refusal(run("diagnose --measured " + m + " --out " + out), why);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

@@ -215,7 +215,7 @@ TEST(ThermalIdentification, CommandLineSynthesizesIdentifiesAndValidates) {
   const std::string dir = ::testing::TempDir();
   const std::string a = dir + "ident_a.csv", b = dir + "ident_b.csv", js = dir + "ident.json";
   std::filesystem::remove(js);
-  const CliRun ra = run_cli("synthesize-run --out " + a + " --cycles 1 --noise 0.5 --seed 3 --alpha 320,300,30");
+  const CliRun ra = run_cli("synthesize-run --out " + a + " --cycles 1 --noise-K 0.5 --seed 3 --alpha 320,300,30");
   ASSERT_EQ(ra.code, 0) << ra.output;
   const CliRun rb = run_cli("synthesize-run --out " + b + " --cycles 1 --torque-scale 0.8 --ambient 20 --seed 4");
   ASSERT_EQ(rb.code, 0) << rb.output;
