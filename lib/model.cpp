@@ -171,8 +171,16 @@ const Component* Model::find_component(const std::string& full_name) const {
 
 std::pair<int, double> Model::across(const std::string& port_across_name) const {
   auto it = across_alias_.find(port_across_name);
-  if (it == across_alias_.end()) throw ModelError(fmt::format("model '{}' has no port across value '{}'", prefix_, port_across_name));
-  return it->second;
+  if (it != across_alias_.end()) return it->second;
+  // An unconnected optional heat port has no unknown: it sits at its eliminated sink's temperature.
+  for (const ImplicitSink& sink : sinks_) {
+    const std::string port = sink.owner->name() + "." + sink.owner->port(sink.port).name;
+    if (port_across_name == port + ".T")
+      throw ModelError(fmt::format("'{}' is an unconnected optional heat port: no unknown, it sits at the implicit sink's "
+                                   "temperature, parameter '{}' (value_of(\"{}_sink.port.T\"))", port_across_name,
+                                   params_.info(sink.param).name, port));
+  }
+  throw ModelError(fmt::format("model '{}' has no port across value '{}'", prefix_, port_across_name));
 }
 
 int Model::index_of(const std::string& unknown_name) const {
