@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "lib/effect.h"
 #include "lib/error.h"
 #include "lib/model.h"
 
@@ -50,6 +51,14 @@ ParamRef Component::parameter(const std::string& name, const std::string& unit, 
     throw ModelError(fmt::format("component '{}': parameters must be declared in its own constructor", name_));
   }
   return ParamRef{num_params_++};
+}
+
+ParamRef Component::effect(const std::string& id) {
+  const EffectDeclaration* d = EffectCatalogue::instance().find(id);
+  if (d == nullptr) throw ModelError(fmt::format("component '{}': effect '{}' is not declared (EDRIVE_DECLARE_EFFECT)", name_, id));
+  const ParamRef ref = parameter("effect." + id, "1", 0.0, d->admissible, d->law);
+  model_->parameters().mark_effect(param_base_ + ref.local, *d);
+  return ref;
 }
 
 ModeRef Component::mode(const std::string& name, int initial, int min, int max) {

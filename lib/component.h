@@ -164,6 +164,9 @@ class Component {
   // constructor of the component (or from property helpers such as declare_lubricant() it calls there).
   ParamRef parameter(const std::string& name, const std::string& unit, double value, Range range,
                      const std::string& description = "");
+  // Declares the beta of a diagnosis effect, "effect.<id>" (nominal 0), from its declaration (lib/effect.h:
+  // EDRIVE_DECLARE_EFFECT in the .cpp of the component that owns it). Throws ModelError for an undeclared id.
+  ParamRef effect(const std::string& id);
   // The current value of one of this component's parameters, for code outside the residual (accessors,
   // post-processing); the residual reads parameters through its LocalView, where they carry dual derivatives.
   double value(ParamRef p) const;

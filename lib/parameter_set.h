@@ -9,6 +9,8 @@
 
 namespace edrive {
 
+struct EffectDeclaration;  // lib/effect.h
+
 // Valid range of a parameter; open or closed at each end.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
@@ -30,6 +32,7 @@ struct ParameterInfo {
   std::string unit;
   Range range;
   std::string description;
+  const EffectDeclaration* effect = nullptr;  // set for a diagnosis effect's beta (Component::effect)
 };
 
 class ParameterSet {
@@ -48,6 +51,11 @@ class ParameterSet {
   bool contains(const std::string& name) const { return by_name_.count(name) != 0; }
   const ParameterInfo& info(int index) const { return infos_.at(static_cast<std::size_t>(index)); }
   const std::vector<double>& values() const { return values_; }
+  void mark_effect(int index, const EffectDeclaration& d) { infos_.at(static_cast<std::size_t>(index)).effect = &d; }
+  // The parameters that carry effect `id` (every component that has it), in declaration order.
+  std::vector<int> effect_sites(const std::string& id) const;
+  // The effects carried, each once, in the order of their first parameter.
+  std::vector<const EffectDeclaration*> effects() const;
 
  private:
   std::vector<ParameterInfo> infos_;

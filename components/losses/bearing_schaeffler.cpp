@@ -3,11 +3,61 @@
 #include <fmt/format.h>
 
 #include "components/lubricant/lubricant_presets.h"
+#include "lib/effect.h"
 #include "lib/error.h"
 #include "lib/model.h"
 #include "lib/registry.h"
 
 namespace edrive {
+
+// Diagnosis effects this component owns (diagnosis.md catalogue; plausible ranges: published spreads of each law).
+EDRIVE_DECLARE_EFFECT({.id = "bearing_f0_scale",
+                       .component = "bearing (BearingSchaeffler)",
+                       .mechanism = "no-load drag level f0 (scale)",
+                       .source = "Schaeffler HR1: f0 up to 3x with oil level, 2-5x freshly greased",
+                       .beta_min = -0.7,
+                       .beta_max = 3.0,
+                       .expected_sign = 0,
+                       .admissible = Range::at_least(-0.95),
+                       .law = "no-load drag level: M0 (1 + beta)",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = true})
+
+EDRIVE_DECLARE_EFFECT({.id = "bearing_f0_visc_law",
+                       .component = "bearing (BearingSchaeffler)",
+                       .mechanism = "no-load drag viscosity law: exponent of nu n",
+                       .source = "Palmgren (nu n)^(2/3) vs SKF (nu n)^0.6 rolling term",
+                       .beta_min = -0.5,
+                       .beta_max = 0.5,
+                       .expected_sign = 0,
+                       .admissible = Range::closed(-2.0, 2.0),
+                       .law = "exponent change of nu n in M0: M0 (nu n / ref)^beta",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = false})
+
+EDRIVE_DECLARE_EFFECT({.id = "bearing_f1_scale",
+                       .component = "bearing (BearingSchaeffler)",
+                       .mechanism = "load friction level f1 (scale)",
+                       .source = "Schaeffler HR1 f1 scatter",
+                       .beta_min = -0.7,
+                       .beta_max = 2.0,
+                       .expected_sign = 0,
+                       .admissible = Range::at_least(-0.95),
+                       .law = "load friction level: M1 (1 + beta)",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = false})
+
+EDRIVE_DECLARE_EFFECT({.id = "bearing_preload_temp",
+                       .component = "bearing (BearingSchaeffler, tapered)",
+                       .mechanism = "preload: tapered-pair preload changes with temperature",
+                       .source = "thermal expansion of steel shaft vs aluminium housing",
+                       .beta_min = -5.0,
+                       .beta_max = 5.0,
+                       .expected_sign = 0,
+                       .admissible = Range::closed(-10.0, 10.0),
+                       .law = "axial preload change with temperature: + beta F_ref (T - T_ref) / 40 K",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = true})
 
 BearingSchaeffler::BearingSchaeffler(const ComponentContext& ctx, BearingType type, const BearingSchaefflerSpec& spec,
                                      const LubricantSpec& lubricant)
@@ -31,11 +81,10 @@ BearingSchaeffler::BearingSchaeffler(const ComponentContext& ctx, BearingType ty
     Y_ = parameter("Y", "1", spec.Y, Range::positive(), "tapered roller bearing axial load factor Y");
   }
   loss_scale_ = parameter("loss_scale", "1", 1.0, Range::non_negative(), "calibration factor on the friction torque (1 = nominal)");
-  fx_f0_ = parameter("effect.bearing_f0_scale", "1", 0.0, Range::at_least(-0.95), "no-load drag level: M0 (1 + beta)");
-  fx_f0_visc_ = parameter("effect.bearing_f0_visc_law", "1", 0.0, Range::closed(-2.0, 2.0), "exponent change of nu n in M0: M0 (nu n / ref)^beta");
-  fx_f1_ = parameter("effect.bearing_f1_scale", "1", 0.0, Range::at_least(-0.95), "load friction level: M1 (1 + beta)");
-  fx_preload_ = parameter("effect.bearing_preload_temp", "1", 0.0, Range::closed(-10.0, 10.0),
-                          "axial preload change with temperature: + beta F_ref (T - T_ref) / 40 K");
+  fx_f0_ = effect("bearing_f0_scale");
+  fx_f0_visc_ = effect("bearing_f0_visc_law");
+  fx_f1_ = effect("bearing_f1_scale");
+  fx_preload_ = effect("bearing_preload_temp");
   fx_nun_ref_ = parameter("effect.nu_n_ref", "mm2/s.rpm", 1e5, Range::positive(), "reference nu n of the f0 law effect");
   fx_F_ref_ = parameter("effect.F_ref", "N", type == BearingType::TaperedRoller || type == BearingType::TaperedRollerPair ? 1000.0 : 0.0,
                         Range::non_negative(), "preload scale of the preload effect (tapered bearings only)");

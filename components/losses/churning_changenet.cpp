@@ -4,10 +4,24 @@
 
 #include <fmt/format.h>
 
+#include "lib/effect.h"
 #include "lib/model.h"
 #include "lib/registry.h"
 
 namespace edrive {
+
+// Diagnosis effects this component owns (diagnosis.md catalogue; plausible ranges: published spreads of each law).
+EDRIVE_DECLARE_EFFECT({.id = "churn_visc_law",
+                       .component = "churning (ChurningChangenet)",
+                       .mechanism = "viscosity law of churning drag",
+                       .source = "Changenet correlations fitted on other oils",
+                       .beta_min = -1.5,
+                       .beta_max = 1.5,
+                       .expected_sign = 0,
+                       .admissible = Range::closed(-3.0, 3.0),
+                       .law = "viscosity law of churning drag: P (nu/nu_ref)^beta",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = true})
 
 namespace {
 constexpr const char* kUnverified = " [R: thesis OCR, not verified against a public source]";
@@ -26,10 +40,11 @@ ChurningChangenet::ChurningChangenet(const ComponentContext& ctx, const Churning
   T_min_ = parameter("T_min", "K", spec.T_min_K, Range::positive(), "smooth floor of the oil temperature used");
   loss_scale_ = parameter("loss_scale", "1", 1.0, Range::non_negative(),
                           "calibration factor on the churning torque (1 = nominal; the thesis calibrated paddling by 3)");
-  fx_visc_ = parameter("effect.churn_visc_law", "1", 0.0, Range::closed(-3.0, 3.0), "viscosity law of churning drag: P (nu/nu_ref)^beta");
-  fx_nu_ref_ = parameter("effect.nu_ref", "mm2/s", spec.oil.nu40_mm2_s, Range::positive(), "reference viscosity of the effect law");
   oil_ = declare_lubricant(*this, "oil", spec.oil);
   imm_ = declare_immersion(*this, "immersion", spec.immersion);
+  // After the immersion: the diagnosis lists a gearbox's effects in the order its parameters are declared.
+  fx_visc_ = effect("churn_visc_law");
+  fx_nu_ref_ = parameter("effect.nu_ref", "mm2/s", spec.oil.nu40_mm2_s, Range::positive(), "reference viscosity of the effect law");
 
   if (form_ == ChangenetForm::AmesimSideTeeth) {
     // physics.md 6.2 (thesis eqs. 2.23-2.32), constants as printed.

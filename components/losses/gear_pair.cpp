@@ -4,11 +4,61 @@
 
 #include <fmt/format.h>
 
+#include "lib/effect.h"
 #include "lib/error.h"
 #include "lib/model.h"
 #include "lib/registry.h"
 
 namespace edrive {
+
+// Diagnosis effects this component owns (diagnosis.md catalogue; plausible ranges: published spreads of each law).
+EDRIVE_DECLARE_EFFECT({.id = "mesh_mu_scale",
+                       .component = "mesh (GearPair)",
+                       .mechanism = "mean mesh friction level (scale)",
+                       .source = "Niemann / ISO/TR 14179-2 mu_mZ scatter; thesis gear factor 0.5-0.6",
+                       .beta_min = -0.7,
+                       .beta_max = 0.7,
+                       .expected_sign = 0,
+                       .admissible = Range::at_least(-0.95),
+                       .law = "mesh friction level: P (1 + beta)",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = true})
+
+EDRIVE_DECLARE_EFFECT({.id = "mesh_mu_visc_law",
+                       .component = "mesh (GearPair)",
+                       .mechanism = "viscosity law: friction rises as the oil thins (mixed lubrication)",
+                       .source = "ISO/TR 13989 / Schlenk eta^-0.05 vs mixed-film data",
+                       .beta_min = -1.0,
+                       .beta_max = 1.5,
+                       .expected_sign = 1,
+                       .admissible = Range::closed(-3.0, 3.0),
+                       .law = "mixed lubrication: P (nu/nu_ref)^-beta",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = true})
+
+EDRIVE_DECLARE_EFFECT({.id = "mesh_mu_speed_law",
+                       .component = "mesh (GearPair)",
+                       .mechanism = "speed law: sliding-speed exponent of the friction law",
+                       .source = "Benedict-Kelley vs Niemann v^-0.2 exponents",
+                       .beta_min = -1.0,
+                       .beta_max = 1.0,
+                       .expected_sign = 0,
+                       .admissible = Range::closed(-3.0, 3.0),
+                       .law = "sliding-speed law: P (w/w_ref)^beta",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = false})
+
+EDRIVE_DECLARE_EFFECT({.id = "mesh_rolling_film",
+                       .component = "mesh (GearPair)",
+                       .mechanism = "EHL rolling loss missing (speed law ~ (nu w)^0.7)",
+                       .source = "Dowson-Higginson film, physics.md 5",
+                       .beta_min = 0.0,
+                       .beta_max = 20.0,
+                       .expected_sign = 1,
+                       .admissible = Range::closed(-10.0, 100.0),
+                       .law = "EHL rolling loss: + beta c (nu w)^0.7 b",
+                       .scope = ::edrive::EffectScope::LossMap,
+                       .time_series_candidate = false})
 
 std::string to_string(MeshLossMethod method) {
   return method == MeshLossMethod::Niemann ? "Niemann" : "sliding+rolling";
@@ -63,10 +113,10 @@ GearPair::GearPair(const ComponentContext& ctx, const gear::HelicalGearPairSpec&
   }
   loss_scale_ = parameter("loss_scale", "1", 1.0, Range::non_negative(), "calibration factor on the mesh loss (1 = nominal)");
   // Diagnosis effects (diagnosis.md catalogue); 0 is the nominal model.
-  fx_mu_scale_ = parameter("effect.mesh_mu_scale", "1", 0.0, Range::at_least(-0.95), "mesh friction level: P (1 + beta)");
-  fx_mu_visc_ = parameter("effect.mesh_mu_visc_law", "1", 0.0, Range::closed(-3.0, 3.0), "mixed lubrication: P (nu/nu_ref)^-beta");
-  fx_mu_speed_ = parameter("effect.mesh_mu_speed_law", "1", 0.0, Range::closed(-3.0, 3.0), "sliding-speed law: P (w/w_ref)^beta");
-  fx_film_ = parameter("effect.mesh_rolling_film", "1", 0.0, Range::closed(-10.0, 100.0), "EHL rolling loss: + beta c (nu w)^0.7 b");
+  fx_mu_scale_ = effect("mesh_mu_scale");
+  fx_mu_visc_ = effect("mesh_mu_visc_law");
+  fx_mu_speed_ = effect("mesh_mu_speed_law");
+  fx_film_ = effect("mesh_rolling_film");
   fx_nu_ref_ = parameter("effect.nu_ref", "mm2/s", o.lubricant.nu40_mm2_s, Range::positive(), "reference viscosity of the effect laws");
   fx_w_ref_ = parameter("effect.w_ref", "rad/s", 100.0, Range::positive(), "reference pinion speed of the effect laws");
   fx_c_film_ = parameter("effect.c_film", "W/(m.(mm2/s.rad/s)^0.7)", 1.0, Range::positive(), "scale of the rolling-film effect");

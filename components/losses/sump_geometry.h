@@ -131,38 +131,7 @@ struct ImmersionParams {
 };
 
 // Declares the immersion parameters under "<prefix>." (call from the component's constructor).
-inline ImmersionParams declare_immersion(Component& c, const std::string& prefix, const ImmersionSpec& s) {
-  ImmersionParams p;
-  p.kind = s.kind;
-  const std::string q = prefix + ".";
-  p.oil_volume = c.parameter(q + "V_oil", "m3", s.oil_volume_m3, Range::positive(), "oil fill volume V_oil (= V_0)");
-  p.depth_floor = c.parameter(q + "h_min", "m", s.depth_floor_m, Range::positive(),
-                              "smooth floor of the immersion depth (numerical guard)");
-  p.immersion_effect = c.parameter("effect.churn_immersion", "1", 0.0, Range::closed(-0.9, 3.0),
-                                   "immersion depth / oil level error: h_e (1 + beta) (diagnosis.md)");
-  switch (s.kind) {
-    case ImmersionSpec::Kind::GivenDepth:
-      p.depth = c.parameter(q + "h_e", "m", s.depth_m, Range::non_negative(), "immersion depth h_e of the gear");
-      break;
-    case ImmersionSpec::Kind::RectangularSump:
-      p.length = c.parameter(q + "sump_length", "m", s.rectangular.length_m, Range::positive(),
-                             "rectangular sump: horizontal length in the wheel plane");
-      p.width = c.parameter(q + "sump_width", "m", s.rectangular.width_m, Range::positive(),
-                            "rectangular sump: axial width");
-      p.floor_below_axis = c.parameter(q + "floor_below_axis", "m", s.rectangular.floor_below_axis_m,
-                                       Range::positive(), "rectangular sump: floor depth below the wheel axis");
-      break;
-    case ImmersionSpec::Kind::CylindricalSump:
-      p.radius = c.parameter(q + "housing_radius", "m", s.cylindrical.radius_m, Range::positive(),
-                             "cylindrical housing segment: shell radius");
-      p.cyl_length = c.parameter(q + "housing_length", "m", s.cylindrical.length_m, Range::positive(),
-                                 "cylindrical housing segment: axial length");
-      p.axis_offset = c.parameter(q + "axis_offset", "m", s.cylindrical.axis_offset_m, Range::any(),
-                                  "cylindrical housing segment: housing axis below the wheel axis");
-      break;
-  }
-  return p;
-}
+ImmersionParams declare_immersion(Component& c, const std::string& prefix, const ImmersionSpec& s);
 
 // Geometric immersion depth of a gear with tip radius R_t [m]; may be negative (gear above the oil).
 template <class S>

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "components/thermal/thermal_capacity.h"
+#include "lib/effect.h"
 #include "lib/error.h"
 #include "lib/model.h"
 #include "lib/registry.h"
@@ -20,7 +21,7 @@ OilVolume::OilVolume(const ComponentContext& ctx, double T_start_K, const OilFil
                     "relative slope of c_p: c_p = c_p0 (1 + a_cp (T - T_ref))");
   T_ref_ = parameter("T_ref", "K", fill.T_ref_K, Range::positive(), "reference temperature of c_p0");
   // diagnosis.md catalogue "extra_mass": missing thermal mass, C (1 + beta).
-  extra_mass_ = parameter("effect.extra_mass", "1", 0.0, Range::closed(-0.5, 2.0), "missing thermal mass: C (1 + beta)");
+  extra_mass_ = effect("extra_mass");
   if (!(T_start_K > 0.0)) throw ModelError(fmt::format("component '{}': start temperature must be > 0 K", name()));
   port = thermal_port("port", T_start_K);
 }

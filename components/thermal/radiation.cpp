@@ -1,9 +1,23 @@
 #include "components/thermal/radiation.h"
 
+#include "lib/effect.h"
 #include "lib/model.h"
 #include "lib/registry.h"
 
 namespace edrive {
+
+// Diagnosis effects this component owns (diagnosis.md catalogue; plausible ranges: published spreads of each law).
+EDRIVE_DECLARE_EFFECT({.id = "radiation",
+                       .component = "thermal (housing -> ambient)",
+                       .mechanism = "housing radiation missing: + beta eps sigma A (T^4 - T_amb^4)",
+                       .source = "physics.md 9 (eps sigma A (T^4 - T_amb^4))",
+                       .beta_min = 0.0,
+                       .beta_max = 1.2,
+                       .expected_sign = 1,
+                       .admissible = Range::closed(-1.0, 5.0),
+                       .law = "radiation effect: Q = (scale + beta) eps sigma A (T_a^4 - T_b^4)",
+                       .scope = ::edrive::EffectScope::ThermalTransient,
+                       .time_series_candidate = true})
 
 Radiation::Radiation(const ComponentContext& ctx, double emissivity, double area_m2, bool nominal_on) : Element(ctx) {
   eps_ = parameter("eps", "1", emissivity, Range::closed(0.0, 1.0), "emissivity of the surface (grey body)");
@@ -11,8 +25,7 @@ Radiation::Radiation(const ComponentContext& ctx, double emissivity, double area
   scale_ = parameter("scale", "1", nominal_on ? 1.0 : 0.0, Range::non_negative(),
                      "nominal factor on the radiation (1 = physics.md 9; 0 = not in the nominal model)");
   // diagnosis.md catalogue "radiation": housing radiation missing, + beta eps sigma A (T^4 - T_amb^4).
-  effect_ = parameter("effect.radiation", "1", 0.0, Range::closed(-1.0, 5.0),
-                      "radiation effect: Q = (scale + beta) eps sigma A (T_a^4 - T_b^4)");
+  effect_ = effect("radiation");
   port_a = thermal_port("port_a");
   port_b = thermal_port("port_b");
 }

@@ -2,11 +2,25 @@
 
 #include <fmt/format.h>
 
+#include "lib/effect.h"
 #include "lib/error.h"
 #include "lib/model.h"
 #include "lib/registry.h"
 
 namespace edrive {
+
+// Diagnosis effects this component owns (diagnosis.md catalogue; plausible ranges: published spreads of each law).
+EDRIVE_DECLARE_EFFECT({.id = "extra_mass",
+                       .component = "thermal (capacities)",
+                       .mechanism = "missing thermal mass: C (1 + beta) on the steel, oil and housing",
+                       .source = "lumped masses of erad2450.md; flanges, the rotor and fixtures add mass",
+                       .beta_min = -0.5,
+                       .beta_max = 1.0,
+                       .expected_sign = 0,
+                       .admissible = Range::closed(-0.5, 2.0),
+                       .law = "missing thermal mass: C (1 + beta)",
+                       .scope = ::edrive::EffectScope::ThermalTransient,
+                       .time_series_candidate = true})
 
 double stored_heat_linear_cp(double C_ref_J_per_K, double a_cp_per_K, double T_ref_K, double T0_K, double T1_K) {
   return C_ref_J_per_K * (T1_K - T0_K) * (1.0 + a_cp_per_K * (0.5 * (T0_K + T1_K) - T_ref_K));
@@ -29,7 +43,7 @@ ThermalCapacity::ThermalCapacity(const ComponentContext& ctx, const LinearSpecif
 
 void ThermalCapacity::declare_common(double T_start_K) {
   // diagnosis.md catalogue "extra_mass": missing thermal mass, C (1 + beta).
-  extra_mass_ = parameter("effect.extra_mass", "1", 0.0, Range::closed(-0.5, 2.0), "missing thermal mass: C (1 + beta)");
+  extra_mass_ = effect("extra_mass");
   if (!(T_start_K > 0.0)) throw ModelError(fmt::format("component '{}': start temperature must be > 0 K", name()));
   port = thermal_port("port", T_start_K);
 }

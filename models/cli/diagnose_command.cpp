@@ -37,7 +37,7 @@ struct DiagnoseOptions {
   std::string json, apply, plots, csv;
   std::vector<std::string> runs;  // temperature runs: the time-series diagnosis
   double sigma_K = 0.5;
-  std::vector<std::string> effects;  // time series: candidate ids (default: thermal::default_time_series_effects())
+  std::vector<std::string> effects;  // time series: candidate ids (default: thermal::default_time_series_effects() of the model)
   unsigned seed = 1;
   int folds = 5, bootstrap = 200;
   bool no_refit = false;

@@ -1,16 +1,19 @@
-// The catalogue of named physical effects for steady-state loss maps (diagnosis.md "Catalogue"). Each effect is a
-// dimensionless parameter "effect.<id>" inside one component class (beta = 0: the nominal model); an effect that
-// several components carry (every bearing, both meshes) moves all of them together.
+// The effects a model can be diagnosed for (diagnosis.md "Catalogue"). Each effect is declared once by the
+// component that carries it (lib/effect.h); a model's catalogue is what its components carry, in the order of
+// their parameters. An effect that several components carry (every bearing, both meshes) moves them together.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "lib/model.h"
 #include "models/diagnose/effect_info.h"
 
 namespace edrive::diagnose {
 
-// The map-relevant entries: mesh, bearings, seals, churning, spin losses and the output-flange offset.
-const std::vector<EffectInfo>& map_catalogue();
-const EffectInfo& catalogue_entry(const std::string& id);  // throws InputError listing the ids
+// The effects of `model` that show in a steady-state loss map (scope LossMap), in model order.
+std::vector<EffectInfo> map_effects(const Model& model);
+// The declaration of `id` among all linked components; throws InputError listing the ids.
+const EffectInfo& catalogue_entry(const std::string& id);
 
 }  // namespace edrive::diagnose

@@ -11,19 +11,9 @@
 
 namespace edrive::diagnose {
 
-std::vector<int> effect_parameters(const Model& model, const std::string& id) {
-  std::vector<int> out;
-  const std::string key = ".effect." + id;
-  for (int p = 0; p < static_cast<int>(model.parameters().size()); ++p) {
-    const std::string& n = model.parameters().info(p).name;
-    if (n.size() >= key.size() && n.compare(n.size() - key.size(), key.size(), key) == 0) out.push_back(p);
-  }
-  return out;
-}
-
 void set_effects(gearbox::GearboxBench& bench, const std::vector<std::string>& ids, const std::vector<double>& betas) {
   for (std::size_t k = 0; k < ids.size(); ++k) {
-    const auto params = effect_parameters(bench.model(), ids[k]);
+    const auto params = bench.model().parameters().effect_sites(ids[k]);
     // An unknown id must not be ignored silently (a hidden effect that is not there would fake a null case).
     if (params.empty()) {
       (void)catalogue_entry(ids[k]);  // throws for an id outside the catalogue, listing the ids
@@ -37,7 +27,7 @@ Eigen::MatrixXd effect_signatures(gearbox::GearboxBench& bench, const std::vecto
                                   const std::vector<std::string>& ids, std::vector<double>* model_W) {
   std::vector<std::vector<int>> params;
   for (const auto& id : ids) {
-    params.push_back(effect_parameters(bench.model(), id));
+    params.push_back(bench.model().parameters().effect_sites(id));
     if (params.back().empty()) throw InputError(fmt::format("effect '{}': no component of this gearbox carries it", id));
   }
   SteadyStateSolver solver(bench.model());
@@ -55,8 +45,7 @@ Eigen::MatrixXd effect_signatures(gearbox::GearboxBench& bench, const std::vecto
 MapDiagnosisInput map_diagnosis_input(gearbox::GearboxBench& bench, const LubricantSpec& oil, const analysis::MeasuredMap& m,
                                       const Options& options, bool nonlinear_refit) {
   MapDiagnosisInput out;
-  for (const auto& e : map_catalogue()) {
-    if (effect_parameters(bench.model(), e.id).empty()) continue;  // this gearbox does not carry it
+  for (const auto& e : map_effects(bench.model())) {
     out.ids.push_back(e.id);
     out.input.effects.push_back(e);
   }

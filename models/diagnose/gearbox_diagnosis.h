@@ -13,9 +13,6 @@
 
 namespace edrive::diagnose {
 
-// The parameters of the bench's gearbox that carry effect `id` ("...effect.<id>").
-std::vector<int> effect_parameters(const Model& model, const std::string& id);
-
 // Signatures d(loss_W)/d(beta) at the bench's current parameters, one column per effect id, one row per point.
 Eigen::MatrixXd effect_signatures(gearbox::GearboxBench& bench, const std::vector<analysis::OperatingPoint>& ops,
                                   const std::vector<std::string>& ids, std::vector<double>* model_W = nullptr);

@@ -356,13 +356,10 @@ void GearboxBuilder::switch_on_effects() {
   auto& params = scope_.model().parameters();
   for (const auto& [id, beta] : g_.effects) {
     bool found = false;
-    const std::string key = ".effect." + id;
-    for (int p = 0; p < static_cast<int>(params.size()); ++p) {
-      const std::string& n = params.info(p).name;
-      if (n.rfind(scope_.prefix() + ".", 0) == 0 && n.size() >= key.size() && n.compare(n.size() - key.size(), key.size(), key) == 0) {
-        params.set(p, beta);
-        found = true;
-      }
+    for (int p : params.effect_sites(id)) {
+      if (params.info(p).name.rfind(scope_.prefix() + ".", 0) != 0) continue;  // another gearbox's
+      params.set(p, beta);
+      found = true;
     }
     if (!found) throw InputError(fmt::format("{}: /effects/{}: no component of this gearbox carries that effect", g_.source, id));
   }

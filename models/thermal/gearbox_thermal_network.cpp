@@ -68,9 +68,6 @@ ThermalNodes build_thermal_network(System& scope, const gearbox::ThermalSpec& sp
                             {"housing", housing.name() + ".port.T"}};
   n.alpha_params = {steel_oil.name() + ".alpha0", oil_housing.name() + ".alpha", housing_air.name() + ".alpha"};
   n.capacity_params = {steel.name() + ".C", oil_fill.name() + ".V_fill", housing.name() + ".C"};
-  n.effect_params = {steel_oil.name() + ".effect.h_speed", radiation.name() + ".effect.radiation",
-                     steel.name() + ".effect.extra_mass", oil_fill.name() + ".effect.extra_mass",
-                     housing.name() + ".effect.extra_mass"};
   const ThermalCapacity* steel_c = &steel;
   const OilVolume* oil_c = &oil_fill;
   const ThermalCapacity* housing_c = &housing;

@@ -33,7 +33,6 @@ struct ThermalNodes {
   std::vector<std::pair<std::string, std::string>> temperature_unknowns;
   std::vector<std::string> alpha_params;     // the three heat-transfer coefficients, in the path order
   std::vector<std::string> capacity_params;  // the three heat-capacity parameters, same order
-  std::vector<std::string> effect_params;    // thermal diagnosis effects (h_speed, radiation, extra_mass x 3)
   // Heat stored in the three capacities between two temperatures each [J], at the current parameter values:
   // stored_heat_change[k](T0, T1) for the node temperature_unknowns[k].
   std::vector<std::function<double(double, double)>> stored_heat_change;

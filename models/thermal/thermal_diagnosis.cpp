@@ -15,32 +15,13 @@
 
 namespace edrive::thermal {
 
-const std::vector<diagnose::EffectInfo>& thermal_catalogue() {
-  static const std::vector<diagnose::EffectInfo> c = {
-      {"h_speed", "thermal (steel -> oil convection)", "speed law: convection grows with splash, alpha0 (1 + beta sqrt(w/w_ref))",
-       "splash-lubricated gearboxes: Changenet et al. 2011 heat-transfer correlations", 0.0, 3.0, 1},
-      {"radiation", "thermal (housing -> ambient)", "housing radiation missing: + beta eps sigma A (T^4 - T_amb^4)",
-       "physics.md 9 (eps sigma A (T^4 - T_amb^4))", 0.0, 1.2, 1},
-      {"extra_mass", "thermal (capacities)", "missing thermal mass: C (1 + beta) on the steel, oil and housing",
-       "lumped masses of erad2450.md; flanges, the rotor and fixtures add mass", -0.5, 1.0, 0},
-  };
-  return c;
-}
+const diagnose::EffectInfo& time_series_effect(const std::string& id) { return diagnose::catalogue_entry(id); }
 
-const diagnose::EffectInfo& time_series_effect(const std::string& id) {
-  for (const auto& e : thermal_catalogue())
-    if (e.id == id) return e;
-  for (const auto& e : diagnose::map_catalogue())
-    if (e.id == id) return e;
-  std::string ids;
-  for (const auto* cat : {&diagnose::map_catalogue(), &thermal_catalogue()})
-    for (const auto& e : *cat) ids += (ids.empty() ? "" : ", ") + e.id;
-  throw InputError(fmt::format("unknown effect '{}' (the loss and thermal catalogues have: {})", id, ids));
-}
-
-std::vector<std::string> default_time_series_effects() {
-  return {"mesh_mu_scale", "mesh_mu_visc_law", "bearing_f0_scale", "bearing_preload_temp", "seal_scale", "seal_temp",
-          "churn_visc_law", "windage_w3", "pump_loss", "h_speed", "radiation", "extra_mass"};
+std::vector<std::string> default_time_series_effects(const Model& model) {
+  std::vector<std::string> ids;
+  for (const EffectDeclaration* e : model.parameters().effects())
+    if (e->time_series_candidate) ids.push_back(e->id);
+  return ids;
 }
 
 double TimeSeriesReport::cos_between(const std::string& a, const std::string& b) const {
@@ -80,7 +61,7 @@ struct Evaluator {
     std::vector<std::string> all;
     for (const auto& id : sig_ids) {
       std::vector<std::string> names;
-      for (int p : diagnose::effect_parameters(probe.model(), id)) names.push_back(probe.model().parameters().info(p).name);
+      for (int p : probe.model().parameters().effect_sites(id)) names.push_back(probe.model().parameters().info(p).name);
       if (names.empty()) throw InputError(fmt::format("effect '{}': no component of this gearbox or its thermal network carries it", id));
       sig_params.push_back(names);
       all.insert(all.end(), names.begin(), names.end());
@@ -90,7 +71,7 @@ struct Evaluator {
     bo.sensitivity_params = all;
     ThermalBench bench(spec, runs[k], bo);
     for (std::size_t j = 0; j < ids.size(); ++j)
-      for (int p : diagnose::effect_parameters(bench.model(), ids[j])) bench.model().parameters().set(p, betas[j]);
+      for (int p : bench.model().parameters().effect_sites(ids[j])) bench.model().parameters().set(p, betas[j]);
     if (alphas)
       for (std::size_t a = 0; a < alpha_params.size(); ++a) bench.set_parameter(alpha_params[a], (*alphas)[a]);
     const ThermalRunResult res = bench.simulate();
@@ -231,13 +212,15 @@ std::vector<std::size_t> all_runs(std::size_t n) {
 
 }  // namespace
 
-TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vector<BenchRun>& runs, const TimeSeriesOptions& o) {
+TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vector<BenchRun>& runs, const TimeSeriesOptions& options) {
   if (runs.empty()) throw InputError("diagnose --runs: no temperature run given");
+  TimeSeriesOptions o = options;
+  if (o.effects.empty()) o.effects = default_time_series_effects(ThermalBench(spec, runs.front(), o.bench).model());
   for (const auto& run : runs)
     if (!run.has_measured_oil())
       throw InputError(fmt::format("{}: no measured oil temperature (column 'oil_temp_C'): nothing to diagnose", run.source));
   if (!(o.sigma_K > 0.0)) throw InputError(fmt::format("diagnose --runs: sigma must be > 0 K (got {})", o.sigma_K));
-  if (o.effects.empty()) throw InputError("diagnose --runs: no candidate effects");
+  if (o.effects.empty()) throw InputError("diagnose --runs: the model carries no candidate effect");
   for (const auto& id : o.effects) (void)time_series_effect(id);
   const Evaluator ev{spec, runs, o};
   const std::vector<std::size_t> every = all_runs(runs.size());

@@ -25,18 +25,16 @@
 
 namespace edrive::thermal {
 
-// The thermal catalogue entries (diagnosis.md): h_speed, radiation, extra_mass.
-const std::vector<diagnose::EffectInfo>& thermal_catalogue();
 // Catalogue entry of a loss or thermal effect id; throws InputError listing the known ids.
 const diagnose::EffectInfo& time_series_effect(const std::string& id);
-// The default candidates on temperature runs: the map-relevant loss effects that change the heat input and the
-// three thermal effects.
-std::vector<std::string> default_time_series_effects();
+// The default candidates on temperature runs: the effects of the thermal bench model declared as time-series
+// candidates (the loss effects that change the heat input and the thermal effects), in model order.
+std::vector<std::string> default_time_series_effects(const Model& thermal_bench_model);
 
 struct TimeSeriesOptions {
   double sigma_K = 0.5;           // noise of the measured oil temperature (one standard deviation)
   double subsample_s = 10.0;      // residual grid
-  std::vector<std::string> effects = default_time_series_effects();
+  std::vector<std::string> effects;  // empty: default_time_series_effects() of the run's model
   int max_effects = 2;
   double min_cv_gain = 0.10;
   double max_delta_bic = -6.0;

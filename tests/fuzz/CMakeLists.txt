@@ -38,11 +38,11 @@ target_link_libraries(edrive_fuzz_readers PUBLIC fmt::fmt nlohmann_json::nlohman
 find_package(SuiteSparseKLU REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(EDRIVE_FUZZ_MODEL_SOURCES
-  lib/component.cpp lib/model.cpp lib/parameter_set.cpp lib/registry.cpp lib/sparse_pattern.cpp
+  lib/component.cpp lib/model.cpp lib/parameter_set.cpp lib/registry.cpp lib/effect_catalogue.cpp lib/sparse_pattern.cpp
   lib/system.cpp lib/warning_log.cpp
   components/losses/bearing_schaeffler.cpp components/losses/churning_changenet.cpp components/losses/churning_iso_tr14179.cpp
   components/losses/gear_pair.cpp components/losses/seal_iso_tr14179.cpp
-  components/losses/shaft_statics.cpp components/losses/spin_loss_effects.cpp components/lubricant/lubricant.cpp
+  components/losses/shaft_statics.cpp components/losses/spin_loss_effects.cpp components/losses/sump_geometry.cpp components/lubricant/lubricant.cpp
   components/rotary/inertia.cpp components/signal/constant.cpp
   models/gearbox/gearbox_builder.cpp)
 list(TRANSFORM EDRIVE_FUZZ_MODEL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)

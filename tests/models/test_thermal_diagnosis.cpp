@@ -49,7 +49,7 @@ const std::vector<double>& truth(std::size_t k, const Programme& programme, cons
     o.start_temp_C = programme.start_C;
     ThermalBench bench(erad2450(), programme.run, o);
     if (!id.empty()) {
-      const auto params = diagnose::effect_parameters(bench.model(), id);
+      const auto params = bench.model().parameters().effect_sites(id);
       EXPECT_FALSE(params.empty()) << id;
       for (int p : params) bench.model().parameters().set(p, beta);
     }
