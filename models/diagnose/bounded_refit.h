@@ -19,8 +19,9 @@ namespace edrive::diagnose {
 struct RefitProblem {
   std::vector<double> lower, upper, start;  // per fitted parameter
   Eigen::VectorXd measured_W, sigma_W;
-  // The model loss at `betas` (n values) and, if jacobian_W is not null, d model / d beta (n x k).
-  // Returns false if the model cannot be evaluated there (Ceres then shortens its step).
+  // The model loss at `betas` (n values) and, if jacobian_W is not null, d model / d beta (n x k); the refit
+  // always asks for both (refit_cost.h). Returns false if the model cannot be evaluated there (Ceres then
+  // shortens its step).
   std::function<bool(const std::vector<double>& betas, Eigen::VectorXd& model_W, Eigen::MatrixXd* jacobian_W)> model;
 };
 
@@ -28,6 +29,10 @@ struct RefitOptions {
   bool profile = true;
   int max_iterations = 100;
   double delta_chi2 = 3.841459;  // chi^2_1 quantile 0.95
+  // Each interval end is located to this many standard errors. The reports print the ends to 4 significant
+  // digits, no finer than about 3e-4 SE on the shipped map (-0.06139 with SE 0.036), and the end's own
+  // statistical uncertainty is about 0.1 x 1.96 SE (the SE is estimated from ~30 degrees of freedom).
+  double profile_tolerance_se = 1e-4;
 };
 
 struct RefitResult {
