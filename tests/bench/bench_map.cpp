@@ -5,7 +5,9 @@
 
 #include <cstdio>
 
+#include "lib/units.h"
 #include "models/analysis/map_grid.h"
+#include "models/analysis/operating_point.h"
 #include "models/gearbox/gearbox_bench.h"
 #include "models/diagnose/gearbox_diagnosis.h"
 #include "models/diagnose/synthetic_measurement.h"
@@ -71,9 +73,34 @@ void BM_DiagnoseMap(benchmark::State& state) {
   state.counters["selected"] = static_cast<double>(selected);
 }
 
+// The real 40 degC measurement shipped under models/ with `edrive diagnose`'s defaults (the noise model for sigma,
+// the model in the refit, 200 bootstrap resamples, profile intervals); state.range(0) = 0 is `--no-profile`.
+void BM_DiagnoseMeasured40C(benchmark::State& state) {
+  const auto spec = edrive::gearbox::read_gearbox_spec(kModel);
+  edrive::gearbox::GearboxBench bench(spec);
+  auto measured = edrive::analysis::read_measured_map(std::string(EDRIVE_SOURCE_DIR) + "/models/erad2450/measured_loss_40C.csv");
+  const edrive::diagnose::NoiseModel noise;
+  for (auto& p : measured.points) {
+    const double w_out = edrive::units::rpm_to_rad_s(p.op.output_speed_rpm);
+    p.sigma_W = noise.sigma_W(p.loss_W, w_out * bench.ratio(), w_out);
+  }
+  edrive::diagnose::Options opt;
+  opt.nonlinear_trials = 0;  // the command line's default
+  opt.profile = state.range(0) == 1;
+  std::size_t selected = 0;
+  for (auto _ : state) {
+    const auto in = edrive::diagnose::map_diagnosis_input(bench, spec.lubricants.at(spec.oil), measured, opt, true);
+    const auto report = edrive::diagnose::diagnose(in.input);
+    selected = report.selected.size();
+  }
+  state.counters["points"] = static_cast<double>(measured.points.size());
+  state.counters["selected"] = static_cast<double>(selected);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Erad2450MapSteadyState)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Erad2450MapColdStart)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_DiagnoseMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_DiagnoseMeasured40C)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_MAIN();
