@@ -11,16 +11,32 @@
 
 namespace edrive {
 
+// Newton's iteration matrix dF/dy is factorised only when it stops serving: it is kept across iterations and
+// across solves (the next operating point starts from the last factorisation), and refreshed at the current
+// iterate when a step contracts by less than kSlowContraction on the previous one, when the line search has to
+// shorten a step, or when a first step would claim convergence without a measured contraction. A Jacobian costs
+// about nine residuals on the gearbox, a chord step one.
+constexpr double kSlowContraction = 0.25;
+
 struct SteadyStateSolver::Impl {
-  explicit Impl(const SparsePattern& p) : klu(p), data(static_cast<std::size_t>(p.nnz())) {}
+  Impl(Model& m, const SteadyStateOptions& o) : model(m), options(o), klu(m.jacobian_pattern()), data(static_cast<std::size_t>(m.jacobian_pattern().nnz())) {}
+
+  void resize(std::size_t n);
+  bool refresh(double t, const std::vector<double>& y, std::string& why);
+  double chord_step(const std::vector<double>& y);
+  double line_search(double t, const std::vector<double>& y, double norm0, double& alpha);
+  void finish(double t, std::vector<double>& y, double norm0, SteadyStateResult& res);
+
+  Model& model;
+  const SteadyStateOptions& options;
   KluFactorization klu;
-  std::vector<double> data;
-  std::vector<double> F, row_scale;
+  bool factored = false;  // klu holds a factorisation of dF/dy at some earlier state
+  std::vector<double> data, zero, F, Ft, dx, trial, row_scale;
 };
 
 SteadyStateSolver::SteadyStateSolver(Model& model, SteadyStateOptions options) : model_(model), options_(options) {
   if (!model_.assembled()) model_.assemble();
-  impl_ = new Impl(model_.jacobian_pattern());
+  impl_ = new Impl(model_, options_);
 }
 
 SteadyStateSolver::~SteadyStateSolver() { delete impl_; }
@@ -48,62 +64,106 @@ double scaled_norm(const std::vector<double>& F, const std::vector<double>& scal
 }
 }  // namespace
 
+void SteadyStateSolver::Impl::resize(std::size_t n) {
+  zero.assign(n, 0.0);
+  F.assign(n, 0.0);
+  Ft.assign(n, 0.0);
+  dx.assign(n, 0.0);
+  trial.assign(n, 0.0);
+}
+
+// dF/dy at y, its row scales and its factorisation.
+bool SteadyStateSolver::Impl::refresh(double t, const std::vector<double>& y, std::string& why) {
+  model.jacobian(t, y.data(), zero.data(), 0.0, data.data());
+  row_scales(model.jacobian_pattern(), data, row_scale);
+  factored = klu.factor(data);
+  if (factored) return true;
+  const int c = klu.singular_column();
+  why = fmt::format("steady-state Jacobian dF/dy is singular{}", c >= 0 ? " at unknown '" + model.unknowns()[static_cast<std::size_t>(c)].name + "'" : std::string());
+  return false;
+}
+
+// dx = -J^-1 F with the present factorisation; returns its size weighted like IDA's norms (1: the tolerance).
+double SteadyStateSolver::Impl::chord_step(const std::vector<double>& y) {
+  for (std::size_t i = 0; i < F.size(); ++i) dx[i] = -F[i];
+  klu.solve(dx);
+  double step = 0.0;
+  for (std::size_t i = 0; i < dx.size(); ++i) {
+    const double w = options.rtol * std::abs(y[i]) + options.atol * model.unknowns()[i].nominal;
+    step = std::max(step, std::abs(dx[i]) / w);
+  }
+  return step;
+}
+
+// Backtracking on the scaled residual: trial = y + alpha dx, Ft = F(trial); returns its scaled norm.
+double SteadyStateSolver::Impl::line_search(double t, const std::vector<double>& y, double norm0, double& alpha) {
+  alpha = 1.0;
+  double norm1 = INFINITY;
+  for (int ls = 0; ls < 12; ++ls) {
+    for (std::size_t i = 0; i < y.size(); ++i) trial[i] = y[i] + alpha * dx[i];
+    model.residual(t, trial.data(), zero.data(), Ft.data());
+    norm1 = scaled_norm(Ft, row_scale);
+    if (norm1 <= (1.0 - 1e-4 * alpha) * norm0 || norm1 < 1e-14) break;
+    alpha *= 0.5;
+  }
+  return norm1;
+}
+
+// A step below the tolerance: converged. The full step is taken unless it raises the residual, which rounding
+// can do (e.g. speeds related by a gear ratio that is not exact in binary); then y stays.
+void SteadyStateSolver::Impl::finish(double t, std::vector<double>& y, double norm0, SteadyStateResult& res) {
+  for (std::size_t i = 0; i < y.size(); ++i) trial[i] = y[i] + dx[i];
+  model.residual(t, trial.data(), zero.data(), Ft.data());
+  const double norm1 = scaled_norm(Ft, row_scale);
+  res.residual_norm = norm0;
+  if (norm1 <= norm0) {
+    y.swap(trial);
+    res.residual_norm = norm1;
+  }
+}
+
 bool SteadyStateSolver::newton(double t, std::vector<double>& y, SteadyStateResult& res, std::string& why) {
-  const int n = model_.size();
-  const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
-  auto& F = impl_->F;
-  F.assign(static_cast<std::size_t>(n), 0.0);
-  std::vector<double> dx(static_cast<std::size_t>(n)), trial(static_cast<std::size_t>(n)), Ft(static_cast<std::size_t>(n));
-  model_.residual(t, y.data(), zero.data(), F.data());
+  Impl& m = *impl_;
+  m.resize(y.size());
+  model_.residual(t, y.data(), m.zero.data(), m.F.data());
+  bool fresh = false;  // the factorisation is of dF/dy at this y
+  if (!m.factored) {
+    if (!m.refresh(t, y, why)) return false;
+    fresh = true;
+  }
+  double previous = INFINITY;  // the last accepted step; its ratio to this one is the contraction
   for (int it = 0; it < options_.max_iterations; ++it) {
-    model_.jacobian(t, y.data(), zero.data(), 0.0, impl_->data.data());
-    row_scales(model_.jacobian_pattern(), impl_->data, impl_->row_scale);
-    const double norm0 = scaled_norm(F, impl_->row_scale);
-    if (!impl_->klu.factor(impl_->data)) {
-      const int c = impl_->klu.singular_column();
-      why = fmt::format("steady-state Jacobian dF/dy is singular{}", c >= 0 ? " at unknown '" + model_.unknowns()[static_cast<std::size_t>(c)].name + "'" : std::string());
-      return false;
+    res.iterations = it + 1;
+    const double norm0 = scaled_norm(m.F, m.row_scale);
+    const double step = m.chord_step(y);
+    const bool measured = std::isfinite(previous);
+    const bool slow = measured && step > kSlowContraction * previous;
+    const bool converged = step <= 1.0;
+    if (!fresh && (slow || (converged && !measured))) {
+      if (!m.refresh(t, y, why)) return false;
+      fresh = true;
+      continue;
     }
-    for (int i = 0; i < n; ++i) dx[static_cast<std::size_t>(i)] = -F[static_cast<std::size_t>(i)];
-    impl_->klu.solve(dx);
-    // Step size test (weighted, like IDA's norms).
-    double step = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double w = options_.rtol * std::abs(y[static_cast<std::size_t>(i)]) + options_.atol * model_.unknowns()[static_cast<std::size_t>(i)].nominal;
-      step = std::max(step, std::abs(dx[static_cast<std::size_t>(i)]) / w);
+    if (converged) {
+      m.finish(t, y, norm0, res);
+      return true;
     }
-    // Backtracking line search on the scaled residual.
     double alpha = 1.0;
-    double norm1 = INFINITY;
-    for (int ls = 0; ls < 12; ++ls) {
-      for (int i = 0; i < n; ++i) trial[static_cast<std::size_t>(i)] = y[static_cast<std::size_t>(i)] + alpha * dx[static_cast<std::size_t>(i)];
-      model_.residual(t, trial.data(), zero.data(), Ft.data());
-      norm1 = scaled_norm(Ft, impl_->row_scale);
-      if (norm1 <= (1.0 - 1e-4 * alpha) * norm0 || norm1 < 1e-14) break;
-      alpha *= 0.5;
+    const double norm1 = m.line_search(t, y, norm0, alpha);
+    if (!fresh && (alpha < 1.0 || !std::isfinite(norm1))) {
+      if (!m.refresh(t, y, why)) return false;
+      fresh = true;
+      continue;
     }
     if (!std::isfinite(norm1)) {
       why = fmt::format("Newton iteration {}: residual not finite along the step", it);
       return false;
     }
-    // A Newton step below the tolerance means converged, even where rounding (e.g. speeds related by a gear ratio
-    // that is not exact in binary) keeps the line search from accepting the full step.
-    if (step <= 1.0) {
-      if (alpha < 1.0 && norm1 > norm0) {  // keep the better of the two points
-        res.iterations = it + 1;
-        res.residual_norm = norm0;
-        return true;
-      }
-      y.swap(trial);
-      F.swap(Ft);
-      res.iterations = it + 1;
-      res.residual_norm = norm1;
-      return true;
-    }
-    y.swap(trial);
-    F.swap(Ft);
-    res.iterations = it + 1;
+    y.swap(m.trial);
+    m.F.swap(m.Ft);
     res.residual_norm = norm1;
+    previous = alpha == 1.0 ? step : INFINITY;
+    fresh = false;
     if (norm1 == 0.0) return true;
   }
   why = fmt::format("Newton did not converge in {} iterations (scaled residual {:.3g})", options_.max_iterations,
@@ -145,7 +205,8 @@ std::vector<double> SteadyStateSolver::sensitivity(double t, const std::vector<d
   const int n = model_.size();
   const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
   model_.jacobian(t, y.data(), zero.data(), 0.0, impl_->data.data());
-  if (!impl_->klu.factor(impl_->data)) throw SolverError("sensitivity: steady-state Jacobian is singular");
+  impl_->factored = impl_->klu.factor(impl_->data);
+  if (!impl_->factored) throw SolverError("sensitivity: steady-state Jacobian is singular");
   std::vector<double> rhs(static_cast<std::size_t>(n));
   model_.residual_param_derivative(t, y.data(), zero.data(), param, rhs.data());
   for (auto& v : rhs) v = -v;
