@@ -18,6 +18,26 @@ namespace edrive {
 // about nine residuals on the gearbox, a chord step one.
 constexpr double kSlowContraction = 0.25;
 
+// The state a sensitivity factorisation was taken at: the implicit-function theorem asks for dF/dy at exactly
+// this state once per parameter, so the next parameter's solve reuses the factorisation.
+struct FactorisedState {
+  bool valid = false;
+  double t = 0.0;
+  std::vector<double> y, p;
+  std::vector<int> modes;
+
+  bool matches(const Model& m, double t_now, const std::vector<double>& y_now) const {
+    return valid && t == t_now && y == y_now && p == m.parameters().values() && modes == m.modes();
+  }
+  void take(const Model& m, double t_now, const std::vector<double>& y_now) {
+    valid = true;
+    t = t_now;
+    y = y_now;
+    p = m.parameters().values();
+    modes = m.modes();
+  }
+};
+
 struct SteadyStateSolver::Impl {
   Impl(Model& m, const SteadyStateOptions& o) : model(m), options(o), klu(m.jacobian_pattern()), data(static_cast<std::size_t>(m.jacobian_pattern().nnz())) {}
 
@@ -31,6 +51,7 @@ struct SteadyStateSolver::Impl {
   const SteadyStateOptions& options;
   KluFactorization klu;
   bool factored = false;  // klu holds a factorisation of dF/dy at some earlier state
+  FactorisedState sensitivity_state;  // valid while klu holds the factorisation sensitivity() took
   std::vector<double> data, zero, F, Ft, dx, trial, row_scale;
 };
 
@@ -74,6 +95,7 @@ void SteadyStateSolver::Impl::resize(std::size_t n) {
 
 // dF/dy at y, its row scales and its factorisation.
 bool SteadyStateSolver::Impl::refresh(double t, const std::vector<double>& y, std::string& why) {
+  sensitivity_state.valid = false;
   model.jacobian(t, y.data(), zero.data(), 0.0, data.data());
   row_scales(model.jacobian_pattern(), data, row_scale);
   factored = klu.factor(data);
@@ -204,9 +226,14 @@ SteadyStateResult SteadyStateSolver::solve(double t, const std::vector<double>& 
 std::vector<double> SteadyStateSolver::sensitivity(double t, const std::vector<double>& y, int param) {
   const int n = model_.size();
   const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
-  model_.jacobian(t, y.data(), zero.data(), 0.0, impl_->data.data());
-  impl_->factored = impl_->klu.factor(impl_->data);
-  if (!impl_->factored) throw SolverError("sensitivity: steady-state Jacobian is singular");
+  Impl& m = *impl_;
+  if (!m.sensitivity_state.matches(model_, t, y)) {
+    m.sensitivity_state.valid = false;
+    model_.jacobian(t, y.data(), zero.data(), 0.0, m.data.data());
+    m.factored = m.klu.factor(m.data);
+    if (!m.factored) throw SolverError("sensitivity: steady-state Jacobian is singular");
+    m.sensitivity_state.take(model_, t, y);
+  }
   std::vector<double> rhs(static_cast<std::size_t>(n));
   model_.residual_param_derivative(t, y.data(), zero.data(), param, rhs.data());
   for (auto& v : rhs) v = -v;
