@@ -1,4 +1,5 @@
-// Steady state of a gear train with viscous losses against the hand-calculated operating point.
+// Steady state of a gear train with viscous losses against the hand-calculated operating point; the solver's
+// reuse of its factorisation across solves and sensitivities.
 #include <gtest/gtest.h>
 
 #include "components/rotary/damper.h"
@@ -78,6 +79,33 @@ TEST(SteadyState, ImplicitFunctionSensitivityMatchesFiniteDifference) {
   g.m.parameters().set(pd2, 0.5 - h);
   const double wm = fb * solver.solve(0.0, res.y).y[static_cast<std::size_t>(ib)];
   EXPECT_NEAR((wp - wm) / (2.0 * h), fb * sd[static_cast<std::size_t>(ib)], 1e-5);
+}
+
+TEST(SteadyState, FactorisationKeptAcrossSolvesStillConvergesToTheNewPoint) {
+  // The solver keeps its factorised dF/dy for the next solve; after a tenfold d2 and a new torque the old matrix
+  // is far off, and the solver must still reach the hand-calculated point.
+  GearTrain g;
+  SteadyStateSolver solver(g.m);
+  const SteadyStateResult first = solver.solve(0.0);
+  g.m.parameters().set("train.loss_b.d", 5.0);
+  g.m.parameters().set("train.T.k", 3.0);
+  const SteadyStateResult res = solver.solve(0.0, first.y);
+  EXPECT_FALSE(res.used_transient_fallback);
+  const auto [ib, fb] = g.m.across("train.Jb.flange_a.w");
+  EXPECT_NEAR(fb * res.y[static_cast<std::size_t>(ib)], 3.0 / (4.0 * 0.02 + 5.0 / 4.0), 1e-9);
+}
+
+TEST(SteadyState, SensitivityFollowsAParameterChangeAtTheSameState) {
+  // The factorisation of dF/dy is reused per parameter at one state, but not after a parameter moved dF/dy:
+  // dw_b/dT = 1 / (4 d1 + d2/4) at any state (the train is linear), 1 / 0.33 with d2 = 1.
+  GearTrain g;
+  SteadyStateSolver solver(g.m);
+  const SteadyStateResult res = solver.solve(0.0);
+  const auto [ib, fb] = g.m.across("train.Jb.flange_a.w");
+  const int pT = g.m.parameters().index_of("train.T.k");
+  EXPECT_NEAR(fb * solver.sensitivity(0.0, res.y, pT)[static_cast<std::size_t>(ib)], 1.0 / 0.205, 1e-9);
+  g.m.parameters().set("train.loss_b.d", 1.0);
+  EXPECT_NEAR(fb * solver.sensitivity(0.0, res.y, pT)[static_cast<std::size_t>(ib)], 1.0 / 0.33, 1e-9);
 }
 
 TEST(SteadyState, SingularModelFallsBackAndReportsWhy) {
