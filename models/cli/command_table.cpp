@@ -4,7 +4,7 @@ namespace edrive::cli {
 
 void CommandTable::add(CLI::App* command, Run run) {
   auto silence = std::make_shared<bool>(false);
-  command->add_flag("--quiet", *silence, "nothing on the terminal (errors still on stderr)");
+  command->add_flag("--quiet", *silence, "nothing on stdout (model warnings and errors still on stderr)");
   entries_.push_back({command, std::move(run), silence});
 }
 

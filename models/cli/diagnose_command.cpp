@@ -34,7 +34,7 @@ namespace {
 struct DiagnoseOptions {
   std::string model = default_model();
   std::string measured = default_measured();
-  std::string json, apply, plots, csv;
+  std::string json, apply, plots, out;  // out: the per-point CSV
   std::vector<std::string> runs;  // temperature runs: the time-series diagnosis
   double sigma_K = 0.5;
   std::vector<std::string> effects;  // time series: candidate ids (default: thermal::default_time_series_effects() of the model)
@@ -178,8 +178,8 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
     if (!p.ok) os << "plots: " << p.message << "\n";
     else os << "plots: " << o.plots << "/diagnose_before_*.png, diagnose_after_*.png, diagnose_residuals_vs_features.png\n";
   }
-  if (!o.csv.empty()) {
-    std::ofstream f(o.csv + ".part");
+  if (!o.out.empty()) {
+    std::ofstream f(o.out + ".part");
     f << "output_torque_Nm,output_speed_rpm,oil_temp_C,mode,measured_W,sigma_W,model_W,dP_before_pct,z_before,dP_after_pct,z_after\n";
     for (std::size_t i = 0; i < r.obs.size(); ++i) {
       const auto& ob = r.obs[i];
@@ -188,7 +188,7 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
                        r.dP_after_pct[i], r.z_after[i]);
     }
     f.close();
-    std::filesystem::rename(o.csv + ".part", o.csv);
+    std::filesystem::rename(o.out + ".part", o.out);
   }
   if (!o.json.empty()) {
     nlohmann::json j = diagnose::to_json(r);
@@ -203,6 +203,7 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
 struct SynthOptions {
   std::string model = default_model();
   std::string out = "synthetic.csv";
+  std::string json;                  // summary: what was hidden, the grid, the noise, the warnings
   std::vector<std::string> effects;  // id=beta
   std::vector<double> temps{40, 80};
   double drop = 0.10;
@@ -210,6 +211,19 @@ struct SynthOptions {
   std::vector<double> bump;  // speed_rpm, temp_C, amplitude
   diagnose::NoiseModel noise;
 };
+
+nlohmann::json synthesize_json(const SynthOptions& o, const diagnose::SyntheticOptions& so, const analysis::MeasuredMap& m,
+                               const WarningLog& warnings) {
+  nlohmann::json hidden = nlohmann::json::object();
+  for (const auto& [id, beta] : so.hidden) hidden[id] = beta;
+  nlohmann::json j{{"command", "synthesize"}, {"model", o.model}, {"out", o.out}, {"points", m.points.size()},
+                   {"seed", o.seed}, {"temperatures_C", o.temps}, {"drop_fraction", o.drop}, {"hidden_effects", hidden},
+                   {"noise", {{"relative", o.noise.relative}, {"input_flange_N_m", o.noise.input_flange_N_m},
+                              {"output_flange_N_m", o.noise.output_flange_N_m}}}};
+  if (so.bump.on) j["bump"] = {{"speed_rpm", o.bump[0]}, {"temp_C", o.bump[1]}, {"amplitude", o.bump[2]}};
+  j["warnings"] = warnings_json(warnings);
+  return j;
+}
 
 int run_synthesize(const SynthOptions& o, std::ostream& os) {
   const gearbox::GearboxSpec spec = gearbox::read_gearbox_spec(o.model);
@@ -236,6 +250,8 @@ int run_synthesize(const SynthOptions& o, std::ostream& os) {
   }
   std::filesystem::rename(tmp, o.out);
   os << fmt::format("synthetic measurement: {} points (seed {}) written to {}\n", m.points.size(), o.seed, o.out);
+  if (!o.json.empty()) analysis::write_json(synthesize_json(o, so, m, bench.model().warning_log()), o.json);
+  print_warnings(bench.model().warning_log(), os);
   return 0;
 }
 
@@ -266,8 +282,8 @@ void add_diagnose_commands(CLI::App& app, CommandTable& table) {
   diag->add_option("--nonlinear-trials", d->nonlinear_trials, "best candidates per step re-judged by a nonlinear refit")->capture_default_str();
   diag->add_flag("!--no-profile", d->profile, "intervals as beta +- 1.96 SE instead of profile likelihood");
   diag->add_option("--json", d->json, "JSON report");
-  diag->add_option("--out", d->csv, "per-point CSV before/after");
-  add_deprecated_alias(diag, "--csv", "--out", d->csv);
+  diag->add_option("--out", d->out, "per-point CSV before/after");
+  add_deprecated_alias(diag, "--csv", "--out", d->out);
   diag->add_option("--plots", d->plots, "directory for deviation maps before/after");
   diag->add_option("--apply", d->apply, "write a copy of the data file with the accepted effects switched on");
   diag->add_flag("--allow-outside-rating", d->allow_outside_rating, kAllowOutsideRatingHelp);
@@ -277,6 +293,7 @@ void add_diagnose_commands(CLI::App& app, CommandTable& table) {
   auto* syn = app.add_subcommand("synthesize", "synthetic measured map with hidden effects and seeded noise");
   syn->add_option("--model", s->model, "gearbox data file")->capture_default_str();
   syn->add_option("--out", s->out, "CSV output")->capture_default_str();
+  syn->add_option("--json", s->json, "write a JSON summary");
   syn->add_option("--effect", s->effects, "hidden effect ID=VALUE, VALUE its beta (repeatable or comma-separated)")->delimiter(',');
   syn->add_option("--temps", s->temps, "oil temperatures")->delimiter(',')->capture_default_str();
   syn->add_option("--drop", s->drop, "share of cells dropped at random")->capture_default_str();

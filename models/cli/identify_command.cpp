@@ -136,6 +136,14 @@ int run_synthesize_run(const SynthesizeRunOptions& o, std::ostream& os) {
   thermal::write_bench_run(s.run, o.out);
   os << fmt::format("synthetic run written to {}: {:.0f} s, {} samples, oil {:.1f} -> {:.1f} degC, noise {:g} K (seed {})\n", o.out,
                     s.run.duration_s(), s.run.time_s.size(), s.exact_oil_C.front(), s.exact_oil_C.back(), o.noise_C, o.seed);
+  if (!o.json.empty()) {
+    nlohmann::json truth = nlohmann::json::object();
+    for (const auto& [name, value] : so.true_params) truth[name] = value;
+    analysis::write_json({{"command", "synthesize-run"}, {"model", model_path}, {"out", o.out}, {"duration_s", s.run.duration_s()},
+                          {"samples", s.run.time_s.size()}, {"oil_start_C", s.exact_oil_C.front()}, {"oil_end_C", s.exact_oil_C.back()},
+                          {"noise_K", o.noise_C}, {"seed", o.seed}, {"true_params", truth}},
+                         o.json);
+  }
   return 0;
 }
 
@@ -161,6 +169,7 @@ void add_identify_commands(CLI::App& app, CommandTable& table) {
   auto* sr = app.add_subcommand("synthesize-run", "a synthetic measured bench run: the bundled programme simulated with known "
                                                   "coefficients plus seeded Gaussian noise on the oil temperature");
   sr->add_option("--out", so->out, "CSV file")->required();
+  sr->add_option("--json", so->json, "write a JSON summary");
   sr->add_option("--model", so->model, "gearbox data file")->capture_default_str();
   sr->add_option("--torque-scale", so->torque_scale, "scale on every input torque")->capture_default_str();
   sr->add_option("--speed-scale", so->speed_scale, "scale on every speed")->capture_default_str();

@@ -32,6 +32,7 @@ int run_identify(const IdentifyCommandOptions& o, std::ostream& os);
 
 struct SynthesizeRunOptions {
   std::string out;
+  std::string json;  // summary: the programme, the noise, the true coefficients
   std::string model;
   double torque_scale = 1.0, speed_scale = 1.0, ambient_C = 15.0;
   int cycles = 2;

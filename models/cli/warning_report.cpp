@@ -1,9 +1,12 @@
 #include "models/cli/warning_report.h"
 
+#include <iostream>
+
 namespace edrive::cli {
 
-void print_warnings(const WarningLog& log, std::ostream& os) {
-  for (const auto& line : warning_lines(log)) os << line << "\n";
+void print_warnings(const WarningLog& log, std::ostream& report) {
+  report.flush();
+  for (const auto& line : warning_lines(log)) std::cerr << line << "\n";
 }
 
 nlohmann::json warnings_json(const WarningLog& log) {

@@ -10,8 +10,11 @@
 
 namespace edrive::cli {
 
-// "warning (at 22 of 136 operating points, first at ...): <source>: <message>", one line per distinct warning.
-void print_warnings(const WarningLog& log, std::ostream& os);
+// "warning (at 22 of 136 operating points, first at ...): <source>: <message>", one line per distinct warning,
+// on stderr, after `report` (the command's output) is flushed so the warnings follow it. On stderr whatever
+// --quiet says: stdout stays the results only (for pipes), and a model used outside its validity range is
+// never silent.
+void print_warnings(const WarningLog& log, std::ostream& report);
 
 // [{"source", "message", "count", "of", "occasion": "operating point" | "output time", "first"}] (empty: none).
 nlohmann::json warnings_json(const WarningLog& log);

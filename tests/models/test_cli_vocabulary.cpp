@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/test_support.h"
 
 namespace {
@@ -82,6 +84,31 @@ TEST(CliVocabulary, BadNoiseValueNamesTheOptionUnderBothSpellings) {
   edrive::test::expect_cli_error(run_cli("diagnose --runs a.csv --sigma-K abc"), {"--sigma-K: 'abc'"});
   edrive::test::expect_cli_error(run_cli("diagnose --runs a.csv --noise-K abc"), {"--noise-K", "abc"});
   edrive::test::expect_cli_error(run_cli("synthesize-run --out x.csv --noise-K -1"), {"--noise-K: ", "-1"});
+}
+
+// The generators write a --json summary like the other commands: what was hidden or true, the seed, the noise.
+TEST(CliVocabulary, GeneratorsWriteAJsonSummary) {
+  const std::string dir = ::testing::TempDir();
+  const CliRun syn = run_cli("synthesize --effect windage_w3=1.5 --seed 3 --temps 40 --quiet --out " + dir + "v_syn.csv --json " +
+                             dir + "v_syn.json");
+  ASSERT_EQ(syn.code, 0) << syn.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir + "v_syn.json"));
+  EXPECT_EQ(s["command"], "synthesize");
+  EXPECT_EQ(s["hidden_effects"]["windage_w3"], 1.5);
+  EXPECT_EQ(s["seed"], 3);
+  std::ifstream csv(dir + "v_syn.csv");
+  int rows = -1;  // the header
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(s["points"], rows);
+  EXPECT_TRUE(s["warnings"].is_array());
+
+  const CliRun run = run_cli("synthesize-run --cycles 1 --seed 4 --noise-K 0.3 --out " + dir + "v_run.csv --json " + dir + "v_run.json");
+  ASSERT_EQ(run.code, 0) << run.output;
+  const nlohmann::json r = nlohmann::json::parse(std::ifstream(dir + "v_run.json"));
+  EXPECT_EQ(r["command"], "synthesize-run");
+  EXPECT_EQ(r["noise_K"], 0.3);
+  EXPECT_EQ(r["seed"], 4);
+  EXPECT_EQ(r["duration_s"], 1700.0);  // one cycle of the bundled programme
 }
 
 }  // namespace

@@ -78,4 +78,15 @@ TEST(CliWarnings, JsonListsOnlyTheWarningsThatHold) {
   EXPECT_NE(j["warnings"][0]["message"].get<std::string>().find("b/h_t0"), std::string::npos);
 }
 
+// --quiet silences the report, not the warnings: they go to stderr for every command. The bundled wheel's
+// b/h_t0 = 7.84 is outside physics.md 6.2's 0.45..1.8 at every point, so the diagnosis of the shipped 40 degC
+// map (34 points) warns at all of its operating points.
+TEST(CliWarnings, QuietCommandsStillShowTheModelWarningsOnStderr) {
+  const auto r = edrive::test::run_cli("diagnose --quiet --no-profile --bootstrap 0");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("Diagnosis: which physical effect"), std::string::npos) << r.output;  // the report is silenced
+  EXPECT_EQ(occurrences(r.output, "bench.gearbox.churning: teeth width ratio b/h_t0 outside the validity range"), 1)
+      << r.output;
+}
+
 }  // namespace
