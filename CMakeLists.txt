@@ -49,7 +49,7 @@ target_include_directories(edrive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edrive_lib PUBLIC fmt::fmt Eigen3::Eigen PRIVATE SuiteSparse::KLU edrive_warnings)
 
 # solver/: IDA(S) + KLU transient with events, steady state.
-add_library(edrive_solver STATIC solver/transient_solver.cpp solver/ida_session.cpp solver/ida_callbacks.cpp solver/ida_failure_report.cpp solver/sensitivity_residual_cache.cpp solver/absolute_tolerances.cpp solver/chatter_guard.cpp solver/serial_vector_ops.cpp solver/steady_state_solver.cpp solver/klu_factorization.cpp)
+add_library(edrive_solver STATIC solver/transient_solver.cpp solver/ida_session.cpp solver/ida_callbacks.cpp solver/ida_failure_report.cpp solver/sensitivity_residual_cache.cpp solver/absolute_tolerances.cpp solver/chatter_guard.cpp solver/serial_vector_ops.cpp solver/steady_state_solver.cpp solver/klu_factorization.cpp solver/step_quadrature.cpp)
 target_link_libraries(edrive_solver PUBLIC edrive_lib
   PRIVATE SUNDIALS::idas_shared SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::nvecserial_shared SuiteSparse::KLU edrive_warnings)
