@@ -44,7 +44,7 @@ find_package(Ceres REQUIRED)
 # lib/: the DAE framework.
 add_library(edrive_lib STATIC
   lib/parameter_set.cpp lib/sparse_pattern.cpp lib/component.cpp lib/system.cpp lib/model.cpp
-  lib/result.cpp lib/registry.cpp lib/csv_table.cpp lib/warning_log.cpp)
+  lib/result.cpp lib/registry.cpp lib/csv_table.cpp lib/warning_log.cpp lib/warning_listener.cpp)
 target_include_directories(edrive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(edrive_lib PUBLIC fmt::fmt Eigen3::Eigen PRIVATE SuiteSparse::KLU edrive_warnings)
 

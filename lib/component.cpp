@@ -6,13 +6,11 @@
 
 #include "lib/error.h"
 #include "lib/model.h"
+#include "lib/warning_listener.h"
 
 namespace edrive {
 
-WarningLog* Component::listening_warning_log() const {
-  WarningLog& log = model_->warning_log();
-  return log.listening() ? &log : nullptr;
-}
+WarningLog* Component::listening_warning_log() const { return WarningListener::log_for(*model_); }
 
 double Component::value(ParamRef p) const { return model_->parameters().value(param_base_ + p.local); }
 

@@ -168,8 +168,9 @@ class Component {
   // post-processing); the residual reads parameters through its LocalView, where they carry dual derivatives.
   double value(ParamRef p) const;
 
-  // The model's warning log while it listens (it evaluates the components at an occasion's state), else
-  // nullptr. For property helpers a component embeds (declare_lubricant()), which report as that component.
+  // The warning log that listens to the model while it evaluates the components at an occasion's state (a
+  // workspace's, lib/warning_listener.h), else nullptr. For property helpers a component embeds
+  // (declare_lubricant()), which report as that component.
   WarningLog* listening_warning_log() const;
 
   // Called by the model at assembly.
@@ -183,8 +184,8 @@ class Component {
   ModeRef mode(const std::string& name, int initial, int min, int max);
   void declare_zero_crossings(int n) { num_zero_crossings_ = n; }
 
-  // Reports a warning for the user (e.g. a correlation used outside its validity range) into the model's
-  // warning log; call it from the double evaluation of the residual whenever the condition holds: the log
+  // Reports a warning for the user (e.g. a correlation used outside its validity range) into the warning log
+  // that listens (listening_warning_log()); call it from the double evaluation of the residual whenever the condition holds: the log
   // counts the occasions (operating points, output times) it holds at and shows each distinct warning once.
   // `message` is fixed text (it identifies the warning); `detail` formats the values at this evaluation,
   // only while the log listens (so the check costs nothing at the solver's trial states).

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "lib/error.h"
+#include "lib/warning_listener.h"
 
 namespace edrive {
 
@@ -217,7 +218,7 @@ void Model::build_nodes_and_indices() {
   std::vector<int> node_col(port_table_.size(), -1);
   std::vector<int> node_row(port_table_.size(), -1);
   std::vector<int> node_start_port(port_table_.size(), -1);
-  modes_.clear();
+  initial_modes_.clear();
   root_base_.clear();
   with_roots_.clear();
   num_roots_ = 0;
@@ -244,8 +245,8 @@ void Model::build_nodes_and_indices() {
     L.row_of_local.assign(static_cast<std::size_t>(c.num_rows()), -1);
     L.param_of_slot.assign(static_cast<std::size_t>(c.num_slots()), -1);
     L.param_base = c.num_parameters() > 0 ? c.param_base() : 0;
-    L.mode_base = static_cast<int>(modes_.size());
-    for (const auto& m : c.modes()) modes_.push_back(m.initial);
+    L.mode_base = static_cast<int>(initial_modes_.size());
+    for (const auto& m : c.modes()) initial_modes_.push_back(m.initial);
     root_base_.push_back(num_roots_);
     if (c.num_zero_crossings() > 0) with_roots_.push_back(root_base_.size() - 1);
     num_roots_ += c.num_zero_crossings();
@@ -330,7 +331,6 @@ void Model::build_nodes_and_indices() {
           oc->layout().col_of_slot[static_cast<std::size_t>(oc->port(oi).slot)];
     }
   }
-  initial_modes_ = modes_;
   unknown_by_name_.clear();
   for (int i = 0; i < static_cast<int>(unknowns_.size()); ++i) unknown_by_name_.emplace(unknowns_[static_cast<std::size_t>(i)].name, i);
 }
@@ -473,7 +473,7 @@ void Model::check_declared_kinds(const Component& c, const std::vector<char>& de
   }
 }
 
-void Model::check_structure() const {
+void Model::check_structure() {
   const int n_rows = static_cast<int>(equations_.size());
   const int n_cols = static_cast<int>(unknowns_.size());
   // Maximum matching on the transposed view: BTF matches rows of a column-form matrix to columns.
@@ -487,9 +487,8 @@ void Model::check_structure() const {
       n_cols == 0 || n_rows == 0 ? 0
                                  : btf_l_maxtrans(n_rows, n_cols, Ap.data(), Ai.data(), 0.0, &work_done, match.data(),
                                                   work.data());
-  auto& self = const_cast<Model&>(*this);
-  self.row_match_.assign(static_cast<std::size_t>(n_rows), -1);
-  for (int r = 0; r < n_rows; ++r) self.row_match_[static_cast<std::size_t>(r)] = static_cast<int>(match[static_cast<std::size_t>(r)]);
+  row_match_.assign(static_cast<std::size_t>(n_rows), -1);
+  for (int r = 0; r < n_rows; ++r) row_match_[static_cast<std::size_t>(r)] = static_cast<int>(match[static_cast<std::size_t>(r)]);
   if (n_rows == n_cols && matched == n_rows) return;
 
   std::vector<char> col_matched(static_cast<std::size_t>(n_cols), 0);
@@ -527,25 +526,30 @@ void Model::assemble_impl(bool check) {
   std::size_t max_local = 0;
   for (const auto& c : components_)
     max_local = std::max(max_local, static_cast<std::size_t>(c->num_slots() * (2 + c->num_rows()) + c->num_rows()));
-  scratch_.assign(max_local + 1, 0.0);
-  // The structural probe's random states are not a run (the log does not listen to them; clear it anyway, so a
-  // run starts from an empty log whatever was evaluated before).
-  warning_log_.clear();
+  scratch_size_ = max_local + 1;
   assembled_ = true;
 }
 
-void Model::count_warning_occasion(Occasion kind, const std::function<std::string()>& where, double t, const double* y,
-                                   const double* yp) const {
-  occasion_yp_.assign(unknowns_.size(), 0.0);
-  occasion_F_.resize(equations_.size());
-  // Listening only for this evaluation: the reports are those that hold at this state.
-  struct Listen {
-    WarningLog& log;
-    explicit Listen(WarningLog& l) : log(l) { log.listen(true); }
-    ~Listen() { log.listen(false); }
-  } listen(warning_log_);
-  residual(t, y, yp == nullptr ? occasion_yp_.data() : yp, occasion_F_.data());
-  warning_log_.count_occasion(kind, warning_log_.has_pending() ? where() : std::string());
+Workspace Model::make_workspace() const {
+  if (!assembled_) throw ModelError(fmt::format("model '{}' is not assembled: it has no workspace yet", prefix_));
+  return Workspace(*this, initial_modes_, flat_rows_.size(), scratch_size_, unknowns_.size(), equations_.size());
+}
+
+// A workspace's buffers are sized for its own model: another model's would be overrun.
+void Model::check_owner(const Workspace& ws) const {
+  if (&ws.model() != this)
+    throw ModelError(fmt::format("model '{}' evaluated with a workspace of model '{}'", prefix_, ws.model().name()));
+}
+
+void Model::count_warning_occasion(Workspace& ws, Occasion kind, const std::function<std::string()>& where, double t,
+                                   const double* y, const double* yp) const {
+  check_owner(ws);
+  {
+    // Listening only for this evaluation: the reports are those that hold at this state.
+    const WarningListener listen(*this, ws.warnings_);
+    residual(ws, t, y, yp == nullptr ? ws.zero_yp_.data() : yp, ws.occasion_F_.data());
+  }
+  ws.warnings_.count_occasion(kind, ws.warnings_.has_pending() ? where() : std::string());
 }
 
 std::vector<double> Model::start_values() const {
@@ -603,7 +607,6 @@ void Model::build_flat_layout() {
   std::vector<int> next(row_source_ptr_.begin(), row_source_ptr_.end() - 1);
   for (std::size_t k = 0; k < flat_rows_.size(); ++k)
     if (flat_rows_[k] >= 0) row_source_[static_cast<std::size_t>(next[static_cast<std::size_t>(flat_rows_[k])]++)] = static_cast<int>(k);
-  flat_local_r_.assign(flat_rows_.size(), 0.0);
   group_by_type();
 }
 
@@ -630,16 +633,17 @@ void Model::group_by_type() {
   }
 }
 
-BatchArgs Model::batch_args(double t, const double* y, const double* yp) const {
-  return {t, y, yp, flat_cols_.data(), flat_factors_.data(), flat_fixed_.data(), params_.data(), modes_.data(),
-          flat_local_r_.data(), scratch_.data()};
+BatchArgs Model::batch_args(Workspace& ws, double t, const double* y, const double* yp) const {
+  check_owner(ws);
+  return {t, y, yp, flat_cols_.data(), flat_factors_.data(), flat_fixed_.data(), params_.data(), ws.modes_.data(),
+          ws.local_r_.data(), ws.scratch_.data()};
 }
 
-void Model::residual(double t, const double* y, const double* yp, double* F) const {
-  const BatchArgs args = batch_args(t, y, yp);
+void Model::residual(Workspace& ws, double t, const double* y, const double* yp, double* F) const {
+  const BatchArgs args = batch_args(ws, t, y, yp);
   for (const auto& [begin, count] : batch_groups_)
     batch_items_[static_cast<std::size_t>(begin)].component->batch_residual(args, batch_items_.data() + begin, count);
-  const double* local_r = flat_local_r_.data();
+  const double* local_r = args.local_r;
   // F_i = sum of its sources in component order (the same sum, in the same order, as adding them one by one).
   const std::size_t n = equations_.size();
   const int* ptr = row_source_ptr_.data();
@@ -651,25 +655,28 @@ void Model::residual(double t, const double* y, const double* yp, double* F) con
   }
 }
 
-void Model::jacobian(double t, const double* y, const double* yp, double cj, double* data) const {
+void Model::jacobian(Workspace& ws, double t, const double* y, const double* yp, double cj, double* data) const {
+  const BatchArgs args = batch_args(ws, t, y, yp);
   std::fill(data, data + pattern_.nnz(), 0.0);
-  const BatchArgs args = batch_args(t, y, yp);
   for (const FlatComponent& e : flat_) {
     const int ns = e.slots.num_slots;
     double* ly = args.buf;
     double* lyp = ly + ns;
     double* lj = ly + 2 * ns;
     args.gather(e.slots, ly, lyp);
-    e.slots.component->local_jacobian(t, ly, lyp, params_.data() + e.slots.param_base, modes_.data() + e.slots.mode_base,
+    e.slots.component->local_jacobian(t, ly, lyp, params_.data() + e.slots.param_base, args.modes + e.slots.mode_base,
                                       1.0, cj, lj);
     const JacobianEntry* entry = flat_jac_.data() + e.jac_begin;
     for (int k = 0; k < e.jac_count; ++k) data[entry[k].pos] += entry[k].factor * lj[entry[k].local];
   }
 }
 
-void Model::residual_param_derivative(double t, const double* y, const double* yp, int param, double* out) const {
+void Model::residual_param_derivative(Workspace& ws, double t, const double* y, const double* yp, int param,
+                                      double* out) const {
+  check_owner(ws);
   std::fill(out, out + equations_.size(), 0.0);
-  double* buf = scratch_.data();
+  double* buf = ws.scratch_.data();
+  const int* modes = ws.modes_.data();
   for (const auto& cp : components_) {
     const Component& c = *cp;
     if (c.num_parameters() == 0 || param < c.param_base() || param >= c.param_base() + c.num_parameters()) continue;
@@ -679,8 +686,7 @@ void Model::residual_param_derivative(double t, const double* y, const double* y
     double* lyp = buf + ns;
     double* lr = buf + 2 * ns;
     gather(c, y, yp, ly, lyp);
-    c.local_param_derivative(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base,
-                             param - c.param_base(), lr);
+    c.local_param_derivative(t, ly, lyp, params_.data() + L.param_base, modes + L.mode_base, param - c.param_base(), lr);
     for (std::size_t i = 0; i < L.row_of_local.size(); ++i)
       if (L.row_of_local[i] >= 0) out[L.row_of_local[i]] += lr[i];
   }
@@ -695,28 +701,25 @@ void Model::residual_param_derivative(double t, const double* y, const double* y
     double* lyp = buf + ns;
     double* lj = buf + 2 * ns;
     gather(c, y, yp, ly, lyp);
-    c.local_jacobian(t, ly, lyp, params_.data() + L.param_base, modes_.data() + L.mode_base, 1.0, 0.0, lj);
+    c.local_jacobian(t, ly, lyp, params_.data() + L.param_base, modes + L.mode_base, 1.0, 0.0, lj);
     const auto slot = static_cast<std::size_t>(c.port(sink.port).slot);
     for (std::size_t i = 0; i < L.row_of_local.size(); ++i)
       if (L.row_of_local[i] >= 0) out[L.row_of_local[i]] += lj[i * ns + slot];
   }
 }
 
-double Model::flow_at(const Component& c, int port, double t, const double* y, const double* yp) const {
+double Model::flow_at(Workspace& ws, const Component& c, int port, double t, const double* y, const double* yp) const {
   const ComponentLayout& L = c.layout();
   const std::size_t ns = L.col_of_slot.size();
-  double* buf = scratch_.data();
-  if (yp == nullptr) {
-    occasion_yp_.assign(unknowns_.size(), 0.0);
-    yp = occasion_yp_.data();
-  }
-  gather(c, y, yp, buf, buf + ns);
-  c.local_residual(t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base, buf + 2 * ns);
+  double* buf = ws.scratch_.data();
+  gather(c, y, yp == nullptr ? ws.zero_yp_.data() : yp, buf, buf + ns);
+  c.local_residual(t, buf, buf + ns, params_.data() + L.param_base, ws.modes_.data() + L.mode_base, buf + 2 * ns);
   return buf[2 * ns + static_cast<std::size_t>(c.port(port).row)];
 }
 
-double Model::flow_into(const detail::PortHandle& port, double t, const double* y, const double* yp) const {
-  return flow_at(*port.owner, port.index, t, y, yp);
+double Model::flow_into(Workspace& ws, const detail::PortHandle& port, double t, const double* y, const double* yp) const {
+  check_owner(ws);
+  return flow_at(ws, *port.owner, port.index, t, y, yp);
 }
 
 double Model::local_value(const detail::PortHandle& port, const double* y) const {
@@ -725,11 +728,12 @@ double Model::local_value(const detail::PortHandle& port, const double* y) const
   return L.col_of_slot[s] >= 0 ? L.factor_of_slot[s] * y[L.col_of_slot[s]] : params_.value(L.param_of_slot[s]);
 }
 
-void Model::eliminated_values(double t, const double* y, const double* yp, double* out) const {
+void Model::eliminated_values(Workspace& ws, double t, const double* y, const double* yp, double* out) const {
+  check_owner(ws);
   for (std::size_t k = 0; k < sinks_.size(); ++k) {
     const ImplicitSink& sink = sinks_[k];
     out[2 * k] = params_.value(sink.param);
-    out[2 * k + 1] = -flow_at(*sink.owner, sink.port, t, y, yp);  // the heat the component gives off into the sink
+    out[2 * k + 1] = -flow_at(ws, *sink.owner, sink.port, t, y, yp);  // the heat the component gives off into the sink
   }
 }
 
@@ -738,29 +742,33 @@ double Model::value_of(const std::string& name, const double* y, const double* y
   for (std::size_t k = 0; k < eliminated_.size(); ++k) {
     if (eliminated_[k].name != name) continue;
     std::vector<double> values(eliminated_.size());
-    eliminated_values(t, y, yp, values.data());
+    Workspace ws = make_workspace();
+    eliminated_values(ws, t, y, yp, values.data());
     return values[k];
   }
   throw ModelError(fmt::format("model '{}' has no unknown or eliminated variable '{}'", prefix_, name));
 }
 
-void Model::reset_modes() { modes_ = initial_modes_; }
-
-void Model::zero_crossings(double t, const double* y, const double* yp, double* g) const {
-  double* buf = scratch_.data();
+void Model::zero_crossings(Workspace& ws, double t, const double* y, const double* yp, double* g) const {
+  check_owner(ws);
+  double* buf = ws.scratch_.data();
+  const int* modes = ws.modes_.data();
   for (std::size_t k : with_roots_) {
     const Component& c = *components_[k];
     const ComponentLayout& L = c.layout();
     const std::size_t ns = L.col_of_slot.size();
     gather(c, y, yp, buf, buf + ns);
-    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base};
+    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes + L.mode_base};
     c.zero_crossings(v, g + root_base_[k]);
   }
 }
 
-std::vector<const Component*> Model::update_modes(double t, const double* y, const double* yp, const int* direction) {
+std::vector<const Component*> Model::update_modes(Workspace& ws, double t, const double* y, const double* yp,
+                                                  const int* direction) const {
+  check_owner(ws);
   std::vector<const Component*> changed;
-  double* buf = scratch_.data();
+  double* buf = ws.scratch_.data();
+  int* modes = ws.modes_.data();
   for (std::size_t k : with_roots_) {
     const Component& c = *components_[k];
     const int nz = c.num_zero_crossings();
@@ -769,15 +777,18 @@ std::vector<const Component*> Model::update_modes(double t, const double* y, con
     const ComponentLayout& L = c.layout();
     const std::size_t ns = L.col_of_slot.size();
     gather(c, y, yp, buf, buf + ns);
-    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base};
-    if (c.update_modes(v, dir, modes_.data() + L.mode_base)) changed.push_back(&c);
+    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes + L.mode_base};
+    if (c.update_modes(v, dir, modes + L.mode_base)) changed.push_back(&c);
   }
   return changed;
 }
 
-std::vector<const Component*> Model::recheck_modes(double t, const double* y, const double* yp, const int* direction) {
+std::vector<const Component*> Model::recheck_modes(Workspace& ws, double t, const double* y, const double* yp,
+                                                   const int* direction) const {
+  check_owner(ws);
   std::vector<const Component*> changed;
-  double* buf = scratch_.data();
+  double* buf = ws.scratch_.data();
+  int* modes = ws.modes_.data();
   const std::vector<int> none(static_cast<std::size_t>(std::max(num_roots_, 1)), 0);
   for (std::size_t k = 0; k < components_.size(); ++k) {
     const Component& c = *components_[k];
@@ -786,20 +797,22 @@ std::vector<const Component*> Model::recheck_modes(double t, const double* y, co
     const ComponentLayout& L = c.layout();
     const std::size_t ns = L.col_of_slot.size();
     gather(c, y, yp, buf, buf + ns);
-    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes_.data() + L.mode_base};
-    if (c.recheck_modes(v, dir, modes_.data() + L.mode_base)) changed.push_back(&c);
+    LocalView<double> v{t, buf, buf + ns, params_.data() + L.param_base, modes + L.mode_base};
+    if (c.recheck_modes(v, dir, modes + L.mode_base)) changed.push_back(&c);
   }
   return changed;
 }
 
-std::vector<ModeChange> Model::mode_changes_since(const std::vector<int>& before) const {
+std::vector<ModeChange> Model::mode_changes_since(const Workspace& ws, const std::vector<int>& before) const {
+  check_owner(ws);
+  const std::vector<int>& modes = ws.modes_;
   std::vector<ModeChange> out;
   for (const auto& cp : components_) {
     const auto& declared = cp->modes();
     const int base = cp->layout().mode_base;
     for (std::size_t k = 0; k < declared.size(); ++k) {
       const auto i = static_cast<std::size_t>(base) + k;
-      if (i < before.size() && before[i] != modes_[i]) out.push_back({cp->name(), declared[k].name, before[i], modes_[i]});
+      if (i < before.size() && before[i] != modes[i]) out.push_back({cp->name(), declared[k].name, before[i], modes[i]});
     }
   }
   return out;

@@ -1,5 +1,6 @@
-// The model: owns all components, the parameter vector and the modes; assembles connection sets into one
-// residual F(t, y, y') = 0 with a fixed sparse Jacobian pattern; runs the structural check.
+// The model: owns all components and the parameter vector; assembles connection sets into one residual
+// F(t, y, y') = 0 with a fixed sparse Jacobian pattern; runs the structural check. Once assembled it is
+// read-only during a run: the per-run state (modes, scratch, warnings) is a Workspace passed to every evaluation.
 #pragma once
 
 #include <functional>
@@ -15,6 +16,7 @@
 #include "lib/result.h"
 #include "lib/sparse_pattern.h"
 #include "lib/system.h"
+#include "lib/workspace.h"
 
 namespace edrive {
 
@@ -70,51 +72,58 @@ class Model : public System {
   // optional heat port (Modelica's useHeatPort = false). The port then reads its sink temperature, the parameter
   // `<component>.<port>_sink.T`, as a constant, and its heat flow leaves the system (docs/architecture.md).
   const std::vector<UnknownInfo>& eliminated() const { return eliminated_; }
-  // Their values at a state, in the order of eliminated(). y' may be nullptr (zeros: a steady state).
-  void eliminated_values(double t, const double* y, const double* yp, double* out) const;
-  // An unknown's or an eliminated variable's value at a state by name; throws ModelError if neither.
+  // Their values at a state in the workspace's modes, in the order of eliminated(). y' may be nullptr (zeros:
+  // a steady state).
+  void eliminated_values(Workspace& ws, double t, const double* y, const double* yp, double* out) const;
+  // An unknown's or an eliminated variable's value at a state by name, in the initial modes (a fresh workspace:
+  // for steady states; a run's eliminated variables are columns of its Result); throws ModelError if neither.
   double value_of(const std::string& name, const double* y, const double* yp = nullptr, double t = 0.0) const;
 
+  // The per-run state of an evaluation (lib/workspace.h): every mode at its declared initial value, the scratch
+  // buffers, an empty warning log. The one place the modes are set to their initial values: a solver makes one
+  // per run. Throws ModelError if the model is not assembled.
+  Workspace make_workspace() const;
+
+  // Evaluation. Each takes the workspace of the run (made by this model: ModelError otherwise): it reads the
+  // modes there and uses its scratch, so the model itself does not change.
   // F(t, y, y'). `F` has size(); each component's contributions are added to its rows.
-  void residual(double t, const double* y, const double* yp, double* F) const;
+  void residual(Workspace& ws, double t, const double* y, const double* yp, double* F) const;
   // J = dF/dy + cj dF/dy' into the data array of jacobian_pattern() (fixed for the run).
-  void jacobian(double t, const double* y, const double* yp, double cj, double* data) const;
+  void jacobian(Workspace& ws, double t, const double* y, const double* yp, double cj, double* data) const;
   // dF/dp for one parameter (global index), from the same dual evaluation.
-  void residual_param_derivative(double t, const double* y, const double* yp, int param, double* out) const;
+  void residual_param_derivative(Workspace& ws, double t, const double* y, const double* yp, int param, double* out) const;
 
   // The flow a component contributes into one of its physical ports at a state (e.g. the heat a loss
-  // component gives off: -flow_into(heat_port)). Evaluates only that component.
-  double flow_into(const detail::PortHandle& port, double t, const double* y, const double* yp) const;
+  // component gives off: -flow_into(heat_port)). Evaluates only that component. y' may be nullptr (zeros).
+  double flow_into(Workspace& ws, const detail::PortHandle& port, double t, const double* y, const double* yp) const;
   // A component's own unknown or a signal output by local slot, at a state.
   double local_value(const detail::PortHandle& port, const double* y) const;
 
-  // Modes and events.
-  std::vector<int>& modes() { return modes_; }
-  const std::vector<int>& modes() const { return modes_; }
-  void reset_modes();
+  // Modes and events: the modes are the workspace's (Workspace::modes()).
   int num_zero_crossings() const { return num_roots_; }
-  void zero_crossings(double t, const double* y, const double* yp, double* g) const;
-  // Updates modes after located crossings (direction per root: +1, -1, 0). Returns the components whose mode changed.
-  std::vector<const Component*> update_modes(double t, const double* y, const double* yp, const int* direction);
+  void zero_crossings(Workspace& ws, double t, const double* y, const double* yp, double* g) const;
+  // Updates the workspace's modes after located crossings (direction per root: +1, -1, 0). Returns the
+  // components whose mode changed.
+  std::vector<const Component*> update_modes(Workspace& ws, double t, const double* y, const double* yp,
+                                             const int* direction) const;
   // Event iteration: Component::recheck_modes of every component with modes at a (re-initialised) state.
   // `direction`: the roots located at this instant (as for update_modes), or nullptr for none.
   // Returns the components whose mode changed.
-  std::vector<const Component*> recheck_modes(double t, const double* y, const double* yp, const int* direction);
-  // The modes that differ from `before` (a copy of modes() taken earlier), with their component and name.
-  std::vector<ModeChange> mode_changes_since(const std::vector<int>& before) const;
+  std::vector<const Component*> recheck_modes(Workspace& ws, double t, const double* y, const double* yp,
+                                              const int* direction) const;
+  // The workspace's modes that differ from `before` (a copy of its modes() taken earlier), with their
+  // component and name.
+  std::vector<ModeChange> mode_changes_since(const Workspace& ws, const std::vector<int>& before) const;
   // Name of root function k: "<component> zero crossing i".
   std::string zero_crossing_name(int k) const;
 
   const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
-  // What the components reported at the occasions counted so far (lib/warning_log.h). Mutable through a
-  // const model: components report from their const evaluations.
-  WarningLog& warning_log() const { return warning_log_; }
-  // Evaluates every component at the state (t, y, y') with the log listening and counts what they report as
-  // one occasion at `where` (e.g. "t = 12.5 s"). y' may be nullptr (zeros: a steady state; the validity checks
-  // read states, not derivatives).
+  // Evaluates every component at the state (t, y, y') with the workspace's log listening (lib/warning_listener.h)
+  // and counts what they report as one occasion at `where` (e.g. "t = 12.5 s") in that log. y' may be nullptr
+  // (zeros: a steady state; the validity checks read states, not derivatives).
   // `where` is called only if something was reported (a run counts thousands of output times).
-  void count_warning_occasion(Occasion kind, const std::function<std::string()>& where, double t, const double* y,
-                              const double* yp = nullptr) const;
+  void count_warning_occasion(Workspace& ws, Occasion kind, const std::function<std::string()>& where, double t,
+                              const double* y, const double* yp = nullptr) const;
   const Component* find_component(const std::string& full_name) const;
 
   // Resolves a port by full name (component.port or alias); throws ModelError if unknown.
@@ -145,8 +154,9 @@ class Model : public System {
   void check_declared_kinds(const Component& c, const std::vector<char>& derivative) const;
   double slot_start(const Component& c, int slot) const;    // start value of the unknown (or parameter) a slot reads
   double slot_nominal(const Component& c, int slot) const;  // its nominal; 0 for a parameter slot
-  double flow_at(const Component& c, int port, double t, const double* y, const double* yp) const;
-  void check_structure() const;
+  double flow_at(Workspace& ws, const Component& c, int port, double t, const double* y, const double* yp) const;
+  void check_structure();
+  void check_owner(const Workspace& ws) const;
   void gather(const Component& c, const double* y, const double* yp, double* ly, double* lyp) const;
   void build_flat_layout();
   void group_by_type();
@@ -163,7 +173,7 @@ class Model : public System {
     int local, pos;
     double factor;
   };
-  BatchArgs batch_args(double t, const double* y, const double* yp) const;
+  BatchArgs batch_args(Workspace& ws, double t, const double* y, const double* yp) const;
   std::vector<FlatComponent> flat_;
   // The components grouped by type, each group [begin, begin + count) of batch_items_ (Model::residual).
   std::vector<FlatSlots> batch_items_;
@@ -172,12 +182,11 @@ class Model : public System {
   std::vector<JacobianEntry> flat_jac_;
   std::vector<FixedSlot> flat_fixed_;
   std::vector<double> flat_factors_;
-  // The residual's assembly transposed: for equation row i, the local rows (indices into flat_local_r_) that add
-  // to it, in component order. The components first write all their local residuals, then each row sums its
+  // The residual's assembly transposed: for equation row i, the local rows (indices into the workspace's local
+  // rows, one per entry of flat_rows_) that add to it, in component order. The components first write all their local residuals, then each row sums its
   // sources in a register: scattering F[row] += r component by component made every node-balance row a chain of
   // dependent loads and stores (half of Model::residual's time on the chain benchmark).
   std::vector<int> row_source_ptr_, row_source_;
-  mutable std::vector<double> flat_local_r_;
 
   ParameterSet params_;
   std::vector<std::unique_ptr<Component>> components_;
@@ -192,7 +201,7 @@ class Model : public System {
   std::vector<double> kin_factor_;
   std::pair<int, double> kin_find(int x);
   std::map<int, int> signal_source_;  // global id of a signal input -> global id of the output
-  std::vector<int> modes_, initial_modes_;
+  std::vector<int> initial_modes_;  // every component's declared initial modes (make_workspace)
   int num_roots_ = 0;
   std::vector<int> root_base_;  // first root index per component
   std::vector<std::size_t> with_roots_;  // components that have zero crossings
@@ -213,9 +222,7 @@ class Model : public System {
   SparsePattern pattern_;
   SparsePattern structural_;
   std::vector<int> row_match_;
-  mutable std::vector<double> scratch_;
-  mutable WarningLog warning_log_;
-  mutable std::vector<double> occasion_yp_, occasion_F_;  // scratch of count_warning_occasion
+  std::size_t scratch_size_ = 0;  // the largest component's gathered slots and local block (Workspace scratch)
 };
 
 template <class T, class... Args>

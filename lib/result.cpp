@@ -23,7 +23,7 @@ void Result::reserve(std::size_t samples) {
   data_.reserve(samples * names_.size());
 }
 
-void Result::append(double t, const double* y, const double* yp) {
+void Result::append(Workspace& ws, double t, const double* y, const double* yp) {
   times_.push_back(t);
   if (model_ == nullptr) {
     data_.insert(data_.end(), y, y + names_.size());
@@ -31,8 +31,8 @@ void Result::append(double t, const double* y, const double* yp) {
   }
   data_.insert(data_.end(), y, y + num_unknowns_);
   data_.resize(data_.size() + (names_.size() - num_unknowns_));
-  model_->eliminated_values(t, y, yp, data_.data() + data_.size() - (names_.size() - num_unknowns_));
-    model_->count_warning_occasion(Occasion::OutputTime, [t] { return fmt::format("t = {:g} s", t); }, t, y);
+  model_->eliminated_values(ws, t, y, yp, data_.data() + data_.size() - (names_.size() - num_unknowns_));
+  model_->count_warning_occasion(ws, Occasion::OutputTime, [t] { return fmt::format("t = {:g} s", t); }, t, y);
 }
 
 int Result::column_index(const std::string& name) const {

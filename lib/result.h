@@ -4,9 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "lib/warning_log.h"
+
 namespace edrive {
 
 class Model;
+class Workspace;
 
 struct SolverStats {
   long steps = 0;
@@ -40,15 +43,16 @@ struct EventRecord {
 class Result {
  public:
   Result() = default;
-  // A run's result: append() also counts each output time as an occasion of the model's warning log.
+  // A run's result: append() also counts each output time as an occasion of the run's warning log.
   explicit Result(const Model& model);
   // Room for `samples` rows (avoids regrowing the store during a run).
   void reserve(std::size_t samples);
 
   // Records the state y at output time t, with the variables the assembly eliminated (Model::eliminated(), computed
-  // at (y, y'); y' may be nullptr: zeros), and counts the warnings that hold there (Model::count_warning_occasion):
-  // a transient run's warnings are counted per output time, at the recorded state (not at the steps between).
-  void append(double t, const double* y, const double* yp = nullptr);
+  // at (y, y') in the run's modes; y' may be nullptr: zeros), and counts the warnings that hold there in the run's
+  // workspace (Model::count_warning_occasion): a transient run's warnings are counted per output time, at the
+  // recorded state (not at the steps between).
+  void append(Workspace& ws, double t, const double* y, const double* yp = nullptr);
   std::size_t num_samples() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<std::string>& names() const { return names_; }
@@ -64,6 +68,8 @@ class Result {
 
   SolverStats stats;
   std::vector<EventRecord> events;
+  // What the components reported at the output times: the run's warning log, handed over by the solver at the end.
+  WarningLog warnings;
 
  private:
   const Model* model_ = nullptr;

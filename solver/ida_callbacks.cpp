@@ -23,7 +23,7 @@ int ida_residual(realtype t, N_Vector y, N_Vector yp, N_Vector rr, void* user) {
   try {
     const int n = cb->model->size();
     double* r = N_VGetArrayPointer(rr);
-    cb->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), r);
+    cb->model->residual(*cb->workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), r);
     for (int i = 0; i < n; ++i)
       if (!std::isfinite(r[i])) return 1;  // recoverable: IDA retries with a smaller step
     return 0;
@@ -41,7 +41,7 @@ int ida_jacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector /*r*
     std::copy(p.col_ptr.begin(), p.col_ptr.end(), SUNSparseMatrix_IndexPointers(J));
     std::copy(p.row_ind.begin(), p.row_ind.end(), SUNSparseMatrix_IndexValues(J));
     double* data = SUNSparseMatrix_Data(J);
-    cb->model->jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj, data);
+    cb->model->jacobian(*cb->workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj, data);
     for (std::int64_t k = 0; k < p.nnz(); ++k)
       if (!std::isfinite(data[k])) return 1;
     return 0;
@@ -71,7 +71,7 @@ int ida_sensitivity_residual(int Ns, realtype t, N_Vector y, N_Vector yp, N_Vect
 int ida_zero_crossings(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user) {
   auto* cb = static_cast<IdaCallbackData*>(user);
   try {
-    cb->model->zero_crossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+    cb->model->zero_crossings(*cb->workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
     return 0;
   } catch (...) {
     cb->error = std::current_exception();

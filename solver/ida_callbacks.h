@@ -16,6 +16,7 @@ namespace edrive {
 
 struct IdaCallbackData {
   const Model* model = nullptr;
+  Workspace* workspace = nullptr;            // the run's modes and scratch (IdaSession's)
   std::exception_ptr error;                  // thrown by a callback, not yet rethrown
   std::string ida_message;                   // IDAS's last error message, for the failure report
   SensitivityResidualCache* sens = nullptr;  // null: no sensitivities

@@ -21,11 +21,11 @@ std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 // "; largest weighted residual: equation ..." at IDAS's current state, each residual weighted by the error
 // weight of its matched unknown.
-std::string largest_weighted_residual(const Model& model, double t, N_Vector y, N_Vector yp, N_Vector ewt) {
+std::string largest_weighted_residual(const Model& model, Workspace& ws, double t, N_Vector y, N_Vector yp, N_Vector ewt) {
   const int n = model.size();
   std::vector<double> F(at(n));
   try {
-    model.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), F.data());
+    model.residual(ws, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), F.data());
     const double* w = N_VGetArrayPointer(ewt);
     int worst = 0;
     double worst_val = -1.0;
@@ -86,7 +86,7 @@ std::string describe_step_failure(const Model& model, void* ida, const IdaCallba
   const OwnedVector ewt(N_VClone(ycur)), ele(N_VClone(ycur));
   IDAGetErrWeights(ida, ewt.get());
   const bool have_ele = IDAGetEstLocalErrors(ida, ele.get()) >= 0;
-  msg += largest_weighted_residual(model, t_cur, ycur, ypcur, ewt.get());
+  msg += largest_weighted_residual(model, *cb.workspace, t_cur, ycur, ypcur, ewt.get());
   if (have_ele) msg += largest_local_errors(model, ycur, ewt.get(), ele.get());
   return msg;
 }
@@ -97,7 +97,7 @@ std::string describe_ic_failure(const Model& model, const IdaCallbackData& cb, i
   std::string msg = fmt::format("consistent initialisation (IDACalcIC, {}) failed at t = {} s: {}", why, t, ida_flag_name(flag));
   if (!cb.ida_message.empty()) msg += " (" + cb.ida_message + ")";
   std::vector<double> F(at(n));
-  model.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), F.data());
+  model.residual(*cb.workspace, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), F.data());
   int worst = 0;
   for (int i = 1; i < n; ++i)
     if (!(std::abs(F[at(i)]) <= std::abs(F[at(worst)]))) worst = i;

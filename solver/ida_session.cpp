@@ -60,17 +60,19 @@ const char* IdaSession::describe(Occasion occasion) {
 
 // ---- Setup ----
 
-IdaSession::IdaSession(Model& model, const TransientOptions& options, double t0, const std::vector<double>& y0,
+IdaSession::IdaSession(const Model& model, const TransientOptions& options, double t0, const std::vector<double>& y0,
                        const std::vector<double>& yp0)
     : model_(model),
       options_(options),
       n_(model.size()),
+      workspace_(model.make_workspace()),
       result_(model),
       chatter_(options.chatter_max_events, options.chatter_window_s),
       t_(t0),
       last_start_t_(t0),
       roots_(at(std::max(model.num_zero_crossings(), 1))) {
   callbacks_.model = &model_;
+  callbacks_.workspace = &workspace_;
   SUNContext ctx = nullptr;
   check_sundials(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   ctx_.reset(ctx);
@@ -134,7 +136,7 @@ void IdaSession::enable_sensitivities(const std::vector<int>& params, const Sens
   for (const auto& u : model_.unknowns()) unames.push_back(u.name);
   out = SensitivityResult(std::move(unames), params, std::move(pnames));
   sens_out_ = &out;
-  sens_cache_ = SensitivityResidualCache(model_, params);
+  sens_cache_ = SensitivityResidualCache(model_, workspace_, params);
   callbacks_.sens = &sens_cache_;
   ns_ = static_cast<int>(params.size());
   ism_ = options.staggered ? IDA_STAGGERED : IDA_SIMULTANEOUS;
@@ -187,7 +189,7 @@ void IdaSession::start(const std::vector<double>& output_times) {
   recheck_modes(t_first_output, ev, Occasion::initial_event_iteration);
   if (!ev.components.empty()) result_.events.push_back(std::move(ev));
   result_.reserve(output_times.size() + 1);
-  result_.append(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
+  result_.append(workspace_, t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
   if (ns_ > 0) append_sensitivities(t_);
 }
 
@@ -213,8 +215,8 @@ IdaStep IdaSession::step_to(double t_out) {
 void IdaSession::on_root(double t_out) {
   check_sundials(IDAGetRootInfo(ida_.get(), roots_.data()), "IDAGetRootInfo");
   if (ns_ > 0) load_sensitivities_at_event();
-  std::vector<int> before = model_.modes();
-  auto changed = model_.update_modes(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), roots_.data());
+  std::vector<int> before = workspace_.modes();
+  auto changed = model_.update_modes(workspace_, t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), roots_.data());
   ++result_.stats.events;
   EventRecord ev;
   ev.time = t_;
@@ -265,7 +267,7 @@ void IdaSession::on_first_step_error_fail() {
 }
 
 void IdaSession::record_output(double t_out) {
-  result_.append(t_out, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
+  result_.append(workspace_, t_out, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()));
   if (ns_ > 0) {
     double t_s = t_out;
     check_sundials(IDAGetSens(ida_.get(), &t_s, yS_.get()), "IDAGetSens");
@@ -275,6 +277,7 @@ void IdaSession::record_output(double t_out) {
 
 Result IdaSession::finish() {
   accumulate_stats();
+  result_.warnings = workspace_.warning_log();
   if (ns_ > 0) {
     sens_out_->stats.residual_calls = sens_cache_.calls;
     sens_out_->stats.jacobian_evaluations = sens_cache_.evaluations;
@@ -325,8 +328,8 @@ void IdaSession::reinitialise(double t_out, Occasion occasion) {
 
 // The event iteration with no root located: every component's modes re-checked at the current state.
 void IdaSession::recheck_modes(double t_out, EventRecord& ev, Occasion occasion) {
-  std::vector<int> before = model_.modes();
-  auto changed = model_.recheck_modes(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), nullptr);
+  std::vector<int> before = workspace_.modes();
+  auto changed = model_.recheck_modes(workspace_, t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), nullptr);
   iterate_modes(t_out, std::move(before), std::move(changed), nullptr, ev, occasion);
 }
 
@@ -338,11 +341,11 @@ void IdaSession::iterate_modes(double t_out, std::vector<int> before, std::vecto
   for (int pass = 0; !changed.empty(); ++pass) {
     if (pass >= options_.max_event_iterations) throw unsettled_event_iteration(t_, options_.max_event_iterations, changed, describe(occasion));
     for (const Component* c : changed) ev.components.push_back(c->name());
-    for (auto& mc : model_.mode_changes_since(before)) ev.changes.push_back(std::move(mc));
+    for (auto& mc : model_.mode_changes_since(workspace_, before)) ev.changes.push_back(std::move(mc));
     reinitialise(t_out, occasion);
     ++result_.stats.reinitialisations;
-    before = model_.modes();
-    changed = model_.recheck_modes(t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), direction);
+    before = workspace_.modes();
+    changed = model_.recheck_modes(workspace_, t_, N_VGetArrayPointer(y_.get()), N_VGetArrayPointer(yp_.get()), direction);
   }
   drop_round_trips(ev);
 }

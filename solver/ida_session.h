@@ -1,6 +1,7 @@
 // One transient run on IDAS (internal to solver/; TransientSolver::simulate drives it). The session owns IDAS's
 // memory, the vectors, the KLU linear solver and the forward-sensitivity state of the run, and the Result it
-// records; the model's modes switch as it goes.
+// records, and the run's Workspace (lib/workspace.h): made fresh for the run, so the modes start at their declared
+// initial values and switch in it as the run goes; the model itself is not changed.
 //
 // The run, as simulate() reads it: start() makes the initial values and modes consistent; step_to(t_out)
 // integrates toward the next output time and says what stopped it; on_root() handles a located zero crossing
@@ -36,7 +37,7 @@ class IdaSession {
  public:
   // IDAS set up at t0 from y0, y'0 (size model.size()) with the options' tolerances, the KLU linear solver on
   // the model's Jacobian pattern and its zero crossings. Throws ModelError for a wrong tolerance option.
-  IdaSession(Model& model, const TransientOptions& options, double t0, const std::vector<double>& y0,
+  IdaSession(const Model& model, const TransientOptions& options, double t0, const std::vector<double>& y0,
              const std::vector<double>& yp0);
   IdaSession(const IdaSession&) = delete;
   IdaSession& operator=(const IdaSession&) = delete;
@@ -57,8 +58,10 @@ class IdaSession {
   void on_first_step_error_fail();
   // The state (and sensitivities) at the output time t_out, reached by step_to().
   void record_output(double t_out);
-  // Adds the last counters to the Result and returns it; the session is done.
+  // Adds the last counters and the run's warnings to the Result and returns it; the session is done.
   Result finish();
+  // The run's state: its modes (as the run left them at the end) and warning log.
+  const Workspace& workspace() const { return workspace_; }
 
   std::vector<double> y() const;
   std::vector<double> yp() const;
@@ -89,9 +92,10 @@ class IdaSession {
   void append_sensitivities(double t);
   void accumulate_stats();
 
-  Model& model_;
+  const Model& model_;
   const TransientOptions& options_;
   const int n_;
+  Workspace workspace_;
   IdaCallbackData callbacks_;
   Result result_;
   ChatterGuard chatter_;

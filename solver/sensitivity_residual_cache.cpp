@@ -7,8 +7,8 @@
 
 namespace edrive {
 
-SensitivityResidualCache::SensitivityResidualCache(const Model& model, std::vector<int> params)
-    : model_(&model), params_(std::move(params)), n_(static_cast<std::size_t>(model.size())) {
+SensitivityResidualCache::SensitivityResidualCache(const Model& model, Workspace& ws, std::vector<int> params)
+    : model_(&model), ws_(&ws), params_(std::move(params)), n_(static_cast<std::size_t>(model.size())) {
   const auto nnz = static_cast<std::size_t>(model.jacobian_pattern().nnz());
   Fy_.assign(nnz, 0.0);
   Fyp_.assign(nnz, 0.0);
@@ -22,10 +22,10 @@ bool SensitivityResidualCache::cached_at(double t, const double* y, const double
 void SensitivityResidualCache::update(double t, const double* y, const double* yp) {
   if (cached_at(t, y, yp)) return;
   valid_ = false;
-  model_->jacobian(t, y, yp, 0.0, Fy_.data());
-  model_->jacobian(t, y, yp, kCj, Fyp_.data());
+  model_->jacobian(*ws_, t, y, yp, 0.0, Fy_.data());
+  model_->jacobian(*ws_, t, y, yp, kCj, Fyp_.data());
   for (std::size_t k = 0; k < Fy_.size(); ++k) Fyp_[k] = (Fyp_[k] - Fy_[k]) / kCj;
-  for (std::size_t j = 0; j < params_.size(); ++j) model_->residual_param_derivative(t, y, yp, params_[j], Fp_.data() + j * n_);
+  for (std::size_t j = 0; j < params_.size(); ++j) model_->residual_param_derivative(*ws_, t, y, yp, params_[j], Fp_.data() + j * n_);
   t_ = t;
   y_.assign(y, y + n_);
   yp_.assign(yp, yp + n_);

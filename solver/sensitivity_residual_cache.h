@@ -15,7 +15,8 @@ namespace edrive {
 class SensitivityResidualCache {
  public:
   SensitivityResidualCache() = default;
-  SensitivityResidualCache(const Model& model, std::vector<int> params);
+  // Evaluates in `ws`, the run's workspace (it must outlive the cache).
+  SensitivityResidualCache(const Model& model, Workspace& ws, std::vector<int> params);
 
   // Evaluates F_y, F_y' and dF/dp_j at (t, y, y') unless they are cached for exactly that state.
   void update(double t, const double* y, const double* yp);
@@ -35,6 +36,7 @@ class SensitivityResidualCache {
   bool cached_at(double t, const double* y, const double* yp) const;
 
   const Model* model_ = nullptr;
+  Workspace* ws_ = nullptr;
   std::vector<int> params_;  // global parameter indices
   std::size_t n_ = 0;
   bool valid_ = false;

@@ -18,8 +18,15 @@ struct SteadyStateSolver::Impl {
   std::vector<double> F, row_scale;
 };
 
-SteadyStateSolver::SteadyStateSolver(Model& model, SteadyStateOptions options) : model_(model), options_(options) {
-  if (!model_.assembled()) model_.assemble();
+namespace {
+Model& assembled(Model& model) {
+  if (!model.assembled()) model.assemble();
+  return model;
+}
+}  // namespace
+
+SteadyStateSolver::SteadyStateSolver(Model& model, SteadyStateOptions options)
+    : model_(model), options_(options), workspace_(assembled(model).make_workspace()) {
   impl_ = new Impl(model_.jacobian_pattern());
 }
 
@@ -54,9 +61,9 @@ bool SteadyStateSolver::newton(double t, std::vector<double>& y, SteadyStateResu
   auto& F = impl_->F;
   F.assign(static_cast<std::size_t>(n), 0.0);
   std::vector<double> dx(static_cast<std::size_t>(n)), trial(static_cast<std::size_t>(n)), Ft(static_cast<std::size_t>(n));
-  model_.residual(t, y.data(), zero.data(), F.data());
+  model_.residual(workspace_, t, y.data(), zero.data(), F.data());
   for (int it = 0; it < options_.max_iterations; ++it) {
-    model_.jacobian(t, y.data(), zero.data(), 0.0, impl_->data.data());
+    model_.jacobian(workspace_, t, y.data(), zero.data(), 0.0, impl_->data.data());
     row_scales(model_.jacobian_pattern(), impl_->data, impl_->row_scale);
     const double norm0 = scaled_norm(F, impl_->row_scale);
     if (!impl_->klu.factor(impl_->data)) {
@@ -77,7 +84,7 @@ bool SteadyStateSolver::newton(double t, std::vector<double>& y, SteadyStateResu
     double norm1 = INFINITY;
     for (int ls = 0; ls < 12; ++ls) {
       for (int i = 0; i < n; ++i) trial[static_cast<std::size_t>(i)] = y[static_cast<std::size_t>(i)] + alpha * dx[static_cast<std::size_t>(i)];
-      model_.residual(t, trial.data(), zero.data(), Ft.data());
+      model_.residual(workspace_, t, trial.data(), zero.data(), Ft.data());
       norm1 = scaled_norm(Ft, impl_->row_scale);
       if (norm1 <= (1.0 - 1e-4 * alpha) * norm0 || norm1 < 1e-14) break;
       alpha *= 0.5;
@@ -125,14 +132,15 @@ SteadyStateResult SteadyStateSolver::solve(double t, const std::vector<double>& 
   TransientSolver transient(model_, TransientOptions{});
   std::vector<double> yp0(static_cast<std::size_t>(n), 0.0);
   Result r;
-  // The settling transient is a means to the steady state, not a run: its output times are no occasions.
-  const WarningLog warnings_before = model_.warning_log();
+  // The settling transient is a means to the steady state, not a run: its output times are counted in its own
+  // workspace, not in this solver's log.
   try {
     r = transient.simulate(t, {t + options_.fallback_duration_s}, guess, yp0);
   } catch (const Error& e) {
     throw SolverError(fmt::format("steady state of model '{}' failed: {}; the transient fallback failed too: {}", model_.name(), why, e.what()));
   }
-  model_.warning_log() = warnings_before;
+  // Newton polishes in the modes the transient settled in (and later solves keep them).
+  workspace_.modes() = transient.final_modes();
   const auto last = r.num_samples() - 1;
   for (int i = 0; i < n; ++i) res.y[static_cast<std::size_t>(i)] = r.value(last, i);
   std::string why2;
@@ -144,10 +152,10 @@ SteadyStateResult SteadyStateSolver::solve(double t, const std::vector<double>& 
 std::vector<double> SteadyStateSolver::sensitivity(double t, const std::vector<double>& y, int param) {
   const int n = model_.size();
   const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
-  model_.jacobian(t, y.data(), zero.data(), 0.0, impl_->data.data());
+  model_.jacobian(workspace_, t, y.data(), zero.data(), 0.0, impl_->data.data());
   if (!impl_->klu.factor(impl_->data)) throw SolverError("sensitivity: steady-state Jacobian is singular");
   std::vector<double> rhs(static_cast<std::size_t>(n));
-  model_.residual_param_derivative(t, y.data(), zero.data(), param, rhs.data());
+  model_.residual_param_derivative(workspace_, t, y.data(), zero.data(), param, rhs.data());
   for (auto& v : rhs) v = -v;
   impl_->klu.solve(rhs);
   return rhs;

@@ -1,6 +1,8 @@
 // Steady state: solves F(t, y, y' = 0) = 0 directly by damped Newton with the KLU-factorised exact
 // Jacobian dF/dy, warm-started from a guess (a neighbouring operating point). If Newton fails, a transient
 // run from the guess brings the state close to equilibrium and Newton is tried again; the result says so.
+// The solver owns the workspace of its solves (lib/workspace.h): the modes they are made in and the warning log
+// its user counts converged states in (GearboxBench::solve), which accumulates over the solves.
 #pragma once
 
 #include <string>
@@ -40,11 +42,17 @@ class SteadyStateSolver {
   // the factorisation of the converged Jacobian.
   std::vector<double> sensitivity(double t, const std::vector<double>& y, int param);
 
+  Workspace& workspace() { return workspace_; }
+  const Workspace& workspace() const { return workspace_; }
+  WarningLog& warning_log() { return workspace_.warning_log(); }
+  const WarningLog& warning_log() const { return workspace_.warning_log(); }
+
  private:
   bool newton(double t, std::vector<double>& y, SteadyStateResult& res, std::string& why);
   struct Impl;
   Model& model_;
   SteadyStateOptions options_;
+  Workspace workspace_;
   Impl* impl_ = nullptr;
 };
 

@@ -104,8 +104,7 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
                                  std::vector<double> yp0) {
   check_start_vectors(y0, yp0, model_.size());
   check_output_times(t0, output_times);
-  // A run starts from the declared initial modes (a previous run may have left them switched).
-  model_.reset_modes();
+  // The session's fresh workspace starts the run from the declared initial modes, whatever an earlier run left.
   IdaSession session(model_, options_, t0, y0, yp0);
   if (sens_params_.empty()) sens_result_ = {};
   else session.enable_sensitivities(sens_params_, sens_options_, sens_result_);
@@ -122,7 +121,9 @@ Result TransientSolver::simulate(double t0, const std::vector<double>& output_ti
     }
     session.record_output(t_out);
   }
-  return session.finish();
+  Result result = session.finish();
+  final_modes_ = session.workspace().modes();
+  return result;
 }
 
 }  // namespace edrive

@@ -108,6 +108,8 @@ class TransientSolver {
   // Initial values after IDACalcIC of the last run.
   const std::vector<double>& consistent_y0() const { return y0_consistent_; }
   const std::vector<double>& consistent_yp0() const { return yp0_consistent_; }
+  // The modes the last run ended in (every run starts from the declared initial modes, in a fresh workspace).
+  const std::vector<int>& final_modes() const { return final_modes_; }
 
   // Output grid t0 + k * interval up to stop (inclusive).
   static std::vector<double> grid(double t0, double stop, double interval);
@@ -116,6 +118,7 @@ class TransientSolver {
   Model& model_;
   TransientOptions options_;
   std::vector<double> y0_consistent_, yp0_consistent_;
+  std::vector<int> final_modes_;
   std::vector<int> sens_params_;
   SensitivityOptions sens_options_;
   SensitivityResult sens_result_;

@@ -13,6 +13,7 @@
 
 #include "lib/model.h"
 #include "lib/result.h"
+#include "lib/warning_listener.h"
 
 namespace edrive::test {
 
@@ -28,17 +29,33 @@ inline double at(const Result& r, const std::string& name, double t) {
   return r.value(sample_at(r, t), r.column_index(name));
 }
 
-// One component evaluated at its local slot values `y` as one occasion of its model's warning log (the
-// framework does it for the whole model in Model::count_warning_occasion).
-inline void count_local_occasion(const Component& c, const Model& m, const std::vector<double>& y, const std::string& where) {
+// One component evaluated at its local slot values `y` as one occasion counted in `log` (the framework does it
+// for the whole model, into the log of a workspace, in Model::count_warning_occasion).
+inline void count_local_occasion(const Component& c, const Model& m, WarningLog& log, const std::vector<double>& y,
+                                 const std::string& where) {
   std::vector<double> yp(y.size()), r(static_cast<std::size_t>(c.num_rows()));
   std::vector<int> modes(c.modes().size());
   for (std::size_t k = 0; k < modes.size(); ++k) modes[k] = c.modes()[k].initial;
-  m.warning_log().listen(true);
-  c.local_residual(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), modes.data(), r.data());
-  m.warning_log().listen(false);
-  m.warning_log().count_occasion(Occasion::OperatingPoint, where);
+  {
+    const WarningListener listen(m, log);
+    c.local_residual(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), modes.data(), r.data());
+  }
+  log.count_occasion(Occasion::OperatingPoint, where);
 }
+
+// Residual and Jacobian of an assembled model in one workspace of its own (for tests that probe a model's
+// evaluation directly rather than through a solver).
+struct Evaluation {
+  explicit Evaluation(const Model& model) : m(model), ws(model.make_workspace()) {}
+  void residual(double t, const std::vector<double>& y, const std::vector<double>& yp, std::vector<double>& F) {
+    m.residual(ws, t, y.data(), yp.data(), F.data());
+  }
+  void jacobian(double t, const std::vector<double>& y, const std::vector<double>& yp, double cj, std::vector<double>& J) {
+    m.jacobian(ws, t, y.data(), yp.data(), cj, J.data());
+  }
+  const Model& m;
+  Workspace ws;
+};
 
 // The entry of `log` whose message contains `fragment`; nullptr if none.
 inline const WarningEntry* find_warning(const WarningLog& log, const std::string& fragment) {

@@ -98,10 +98,10 @@ int run_map(const MapOptions& o, std::ostream& os, WarningLog* outer = nullptr) 
   if (!o.common.json.empty()) {
     nlohmann::json j{{"points", points.size()}, {"wall_s", wall}, {"ms_per_point", 1e3 * wall / std::max<std::size_t>(1, points.size())},
                      {"transient_fallbacks", fallbacks}, {"model", o.common.model}, {"csv", o.out},
-                     {"warnings", warnings_json(bench->model().warning_log())}};
+                     {"warnings", warnings_json(bench->warning_log())}};
     analysis::write_json(j, o.common.json);
   }
-  finish_warnings(bench->model().warning_log(), outer, os);
+  finish_warnings(bench->warning_log(), outer, os);
   return 0;
 }
 
@@ -134,7 +134,7 @@ int run_compare(const CompareOptions& o, std::ostream& os, WarningLog* outer = n
   WarningLog rows;
   const analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, rows);
   auto bench = make_bench(o.common, spec);
-  bench->model().warning_log().merge(rows);
+  bench->warning_log().merge(rows);
   const analysis::Comparison c = run_comparison(*bench, m);
   if (!o.common.quiet) print_comparison(c, os);
   analysis::write_comparison_csv(c, o.out);
@@ -142,10 +142,10 @@ int run_compare(const CompareOptions& o, std::ostream& os, WarningLog* outer = n
   if (!o.common.plots.empty()) report_plots(analysis::plot_deviation_maps(c, o.common.plots, "compare"), os);
   if (!o.common.json.empty()) {
     nlohmann::json j = analysis::comparison_json(c);
-    j["warnings"] = warnings_json(bench->model().warning_log());
+    j["warnings"] = warnings_json(bench->warning_log());
     analysis::write_json(j, o.common.json);
   }
-  finish_warnings(bench->model().warning_log(), outer, os);
+  finish_warnings(bench->warning_log(), outer, os);
   return 0;
 }
 
@@ -180,7 +180,7 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer
   const std::optional<analysis::MeasuredMap> v =
       o.validate.empty() ? std::nullopt : std::optional(read_measured_for(o.validate, spec, o.allow_outside_rating, rows));
   auto bench = make_bench(o.common, spec);
-  bench->model().warning_log().merge(rows);
+  bench->warning_log().merge(rows);
   analysis::CalibrationOptions co;
   co.classes = o.classes;
   const auto t0 = clock_type::now();
@@ -209,10 +209,10 @@ int run_calibrate(const CalibrateOptions& o, std::ostream& os, WarningLog* outer
     analysis::plot_deviation_maps(r.after, o.common.plots, "calibrate_after");
   }
   if (!o.common.json.empty()) {
-    j["warnings"] = warnings_json(bench->model().warning_log());
+    j["warnings"] = warnings_json(bench->warning_log());
     analysis::write_json(j, o.common.json);
   }
-  finish_warnings(bench->model().warning_log(), outer, os);
+  finish_warnings(bench->warning_log(), outer, os);
   return 0;
 }
 

@@ -278,10 +278,10 @@ int run_cycle(const CycleCommandOptions& o, std::ostream& os, WarningLog* outer)
   }
   if (!o.json.empty()) {
     nlohmann::json j = summary_json(r, cycle);
-    j["warnings"] = warnings_json(car.model().warning_log());
+    j["warnings"] = warnings_json(r.raw.warnings);
     analysis::write_json(j, o.json);
   }
-  finish_warnings(car.model().warning_log(), outer, os);
+  finish_warnings(r.raw.warnings, outer, os);
   return 0;
 }
 

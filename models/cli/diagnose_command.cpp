@@ -134,7 +134,7 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   WarningLog rows;
   analysis::MeasuredMap m = read_measured_for(o.measured, spec, o.allow_outside_rating, rows);
   gearbox::GearboxBench bench(spec);
-  bench.model().warning_log().merge(rows);
+  bench.warning_log().merge(rows);
   const int filled = apply_noise_model(m, o.noise, bench.ratio());
   diagnose::Options opt;
   opt.seed = o.seed;
@@ -193,10 +193,10 @@ int run_diagnose(const DiagnoseOptions& o, std::ostream& os) {
   if (!o.json.empty()) {
     nlohmann::json j = diagnose::to_json(r);
     j["wall_s"] = wall;
-    j["warnings"] = warnings_json(bench.model().warning_log());
+    j["warnings"] = warnings_json(bench.warning_log());
     analysis::write_json(j, o.json);
   }
-  print_warnings(bench.model().warning_log(), os);
+  print_warnings(bench.warning_log(), os);
   return 0;
 }
 

@@ -68,7 +68,7 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
       if (!o.loss_table.empty()) return thermal::read_loss_table(o.loss_table);
       gearbox::GearboxBench map_bench(spec);
       Table3D generated = thermal::generate_loss_table(map_bench, thermal::default_loss_table_grid());
-      warnings.merge(map_bench.model().warning_log());
+      warnings.merge(map_bench.warning_log());
       return generated;
     }();
     const double ratio = spec.overall_ratio();
@@ -102,7 +102,7 @@ int run_thermal(const ThermalCommandOptions& o, std::ostream& os, WarningLog* ou
     os << fmt::format("  oil temperature, simulated - measured: mean {:+.2f} degC, std. dev. {:.2f} degC, max |dev| {:.2f} degC\n"
                       "  (reference study: mean -1..0 degC, std. dev. up to 2.5 degC)\n",
                       r.mean_dev_C, r.std_dev_C, r.max_abs_dev_C);
-  warnings.merge(bench->model().warning_log());
+  warnings.merge(bench->warning_log());
 
   if (!o.out.empty()) {
     write_traces(r, run, o.out, false);

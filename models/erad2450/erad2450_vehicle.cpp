@@ -142,7 +142,7 @@ double Erad2450Vehicle::effective_mass_kg() const {
 }
 
 Result Erad2450Vehicle::run() {
-  model_.reset_modes();
+  // The solver runs in a fresh workspace: the modes (brakes, driver) start at their initial values on every run.
   // The kinetic work meters carry copies of the inertias and masses: take the current values (after --set).
   vehicle::copy_inertias_into_meters(model_.parameters(), names_.meters.kinetic);
   TransientSolver solver(model_, solver_options());

@@ -91,6 +91,8 @@ LossSamples sample_losses(const Result& r, const Model& m, const gearbox::Gearbo
   out.loss_W.assign(parts.losses.size(), std::vector<double>(n));
   out.total_W.assign(n, 0.0);
   std::vector<double> y(static_cast<std::size_t>(nu)), zero(static_cast<std::size_t>(nu), 0.0);
+  // The gearbox's loss components have no modes: their heat flows at the recorded states need no run's modes.
+  Workspace ws = m.make_workspace();
   for (std::size_t s = 0; s < n; ++s) {
     for (int i = 0; i < nu; ++i) y[static_cast<std::size_t>(i)] = r.value(s, i);
     for (std::size_t k = 0; k < nodes.temperature_unknowns.size(); ++k) {
@@ -98,7 +100,7 @@ LossSamples sample_losses(const Result& r, const Model& m, const gearbox::Gearbo
       out.temperatures_C[k][s] = units::kelvin_to_celsius(f * y[static_cast<std::size_t>(c)]);
     }
     for (std::size_t k = 0; k < parts.losses.size(); ++k) {
-      const double q = -m.flow_into(parts.losses[k].heat_port, r.times()[s], y.data(), zero.data());
+      const double q = -m.flow_into(ws, parts.losses[k].heat_port, r.times()[s], y.data(), zero.data());
       out.loss_W[k][s] = q;
       out.total_W[s] += q;
     }

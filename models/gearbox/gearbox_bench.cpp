@@ -100,7 +100,8 @@ analysis::MapPoint GearboxBench::solve(const analysis::OperatingPoint& op) {
     return fmt::format("{:g} degC, {:g} rpm, {:g} N m, {}", op.oil_temp_C, op.output_speed_rpm, op.output_torque_Nm,
                        analysis::to_string(op.mode));
   };
-  model_.count_warning_occasion(Occasion::OperatingPoint, where, 0.0, y_.data());
+  Workspace& ws = solver_->workspace();
+  model_.count_warning_occasion(ws, Occasion::OperatingPoint, where, 0.0, y_.data());
   const std::vector<double> zero(y_.size(), 0.0);
   analysis::MapPoint mp;
   mp.op = op;
@@ -112,7 +113,7 @@ analysis::MapPoint GearboxBench::solve(const analysis::OperatingPoint& op) {
   mp.loss_W = T_in * w_in - T_out * w_out;
   const double P_in = T_in * w_in, P_out = T_out * w_out;
   mp.efficiency = op.mode == analysis::PowerFlow::Motor ? P_out / P_in : P_in / P_out;
-  for (const auto& src : parts_.losses) mp.breakdown.push_back({src.column, -model_.flow_into(src.heat_port, 0.0, y_.data(), zero.data())});
+  for (const auto& src : parts_.losses) mp.breakdown.push_back({src.column, -model_.flow_into(ws, src.heat_port, 0.0, y_.data(), zero.data())});
   last_heat_W_ = y_[static_cast<std::size_t>(model_.index_of(oil_fixed_.owner->name() + ".Q_flow"))];
   mp.used_transient_fallback = res.used_transient_fallback;
   return mp;

@@ -31,6 +31,8 @@ class GearboxBench {
   std::vector<analysis::MapPoint> solve_all(const std::vector<analysis::OperatingPoint>& ops);
 
   Model& model() { return model_; }
+  // The warnings at the operating points solved so far (the steady-state solver's workspace: one occasion each).
+  WarningLog& warning_log() { return solver_->warning_log(); }
   const GearboxParts& parts() const { return parts_; }
   double ratio() const { return parts_.ratio; }
   const std::vector<double>& last_state() const { return y_; }

@@ -130,8 +130,7 @@ std::vector<double> ThermalBench::output_times() const {
 
 ThermalRunResult ThermalBench::simulate() {
   const auto t_wall = std::chrono::steady_clock::now();
-  model_.reset_modes();
-  TransientSolver solver(model_, options_.solver);
+  TransientSolver solver(model_, options_.solver);  // a fresh workspace per run: the modes start at their initial values
   if (!options_.sensitivity_params.empty()) {
     SensitivityOptions so;
     so.error_control = options_.sensitivity_error_control;
@@ -141,11 +140,14 @@ ThermalRunResult ThermalBench::simulate() {
   out.raw = solver.simulate(run_.time_s.front(), output_times(), initial_state(),
                             std::vector<double>(static_cast<std::size_t>(model_.size()), 0.0));
   out.stats = out.raw.stats;
+  warnings_.merge(out.raw.warnings);
   const Result& r = out.raw;
   const std::size_t n = r.num_samples();
   out.time_s = r.times();
   const int nu = model_.size();
   std::vector<double> y(static_cast<std::size_t>(nu)), zero(static_cast<std::size_t>(nu), 0.0);
+  // The loss components have no modes: their heat flows at the recorded states need no run's modes.
+  Workspace ws = model_.make_workspace();
   for (const auto& [node, unknown] : nodes_.temperature_unknowns) out.temperatures_C.push_back({node, std::vector<double>(n)});
   out.temperatures_C.push_back({"ambient", std::vector<double>(n)});
   for (const auto& src : parts_.losses) {
@@ -162,7 +164,7 @@ ThermalRunResult ThermalBench::simulate() {
     }
     out.temperatures_C.back().second[s] = units::kelvin_to_celsius(model_.local_value(nodes_.ambient, y.data()));
     for (std::size_t k = 0; k < parts_.losses.size(); ++k) {
-      const double q = -model_.flow_into(parts_.losses[k].heat_port, out.time_s[s], y.data(), zero.data());
+      const double q = -model_.flow_into(ws, parts_.losses[k].heat_port, out.time_s[s], y.data(), zero.data());
       out.loss_W[k][s] = q;
       out.total_loss_W[s] += q;
     }

@@ -83,6 +83,8 @@ class ThermalBench {
   void set_parameter(const std::string& name, double value) { model_.parameters().set(name, value); }
   double parameter(const std::string& name) const { return model_.parameters().value(name); }
   Model& model() { return model_; }
+  // The warnings of every simulate() of this bench so far, each run's output times one occasion each.
+  const WarningLog& warning_log() const { return warnings_; }
   const ThermalNodes& nodes() const { return nodes_; }
   const gearbox::GearboxParts& parts() const { return parts_; }
   const BenchRun& run() const { return run_; }
@@ -103,6 +105,7 @@ class ThermalBench {
   ThermalNodes nodes_;
   double T_start_K_ = 288.15;
   std::string loss_energy_unknown_, ambient_energy_unknown_;
+  WarningLog warnings_;
 };
 
 }  // namespace edrive::thermal

@@ -193,7 +193,7 @@ WarningLog ThermalFitProblem::warnings() const {
   WarningLog all;
   for (const auto& rb : benches_)
     for (ThermalBench* bench : {rb->plain.get(), rb->sens.get()})
-      if (bench != nullptr) all.merge(bench->model().warning_log());
+      if (bench != nullptr) all.merge(bench->warning_log());
   return all;
 }
 

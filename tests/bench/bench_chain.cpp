@@ -92,9 +92,7 @@ std::map<int, FrameworkFinal>& framework_finals() {
 }
 
 edrive::Result solve_framework(edrive::models::TorsionalChain& chain) {
-  // simulate() starts from the model's current modes; without the reset a second run would start with the
-  // step already on (see docs/performance.md).
-  chain.model.reset_modes();
+  // Every simulate() runs in a fresh workspace: a second run starts with the step off again.
   edrive::TransientSolver solver(chain.model, edrive::TransientOptions{});
   return solver.simulate(0.0, output_grid());
 }
@@ -227,8 +225,9 @@ void BM_ResidualCall(benchmark::State& state) {  // edrive::Model::residual
   auto& chain = cached_chain(static_cast<int>(state.range(0)));
   std::vector<double> y, yp, F(static_cast<std::size_t>(chain.model.size()));
   probe_state(chain.model.size(), y, yp);
+  edrive::Workspace ws = chain.model.make_workspace();
   for (auto _ : state) {
-    chain.model.residual(0.5, y.data(), yp.data(), F.data());
+    chain.model.residual(ws, 0.5, y.data(), yp.data(), F.data());
     benchmark::DoNotOptimize(F.data());
     benchmark::ClobberMemory();
   }
@@ -250,8 +249,9 @@ void BM_JacobianCall(benchmark::State& state) {  // edrive::Model::jacobian (the
   auto& chain = cached_chain(static_cast<int>(state.range(0)));
   std::vector<double> y, yp, data(static_cast<std::size_t>(chain.model.jacobian_pattern().nnz()));
   probe_state(chain.model.size(), y, yp);
+  edrive::Workspace ws = chain.model.make_workspace();
   for (auto _ : state) {
-    chain.model.jacobian(0.5, y.data(), yp.data(), 1e4, data.data());
+    chain.model.jacobian(ws, 0.5, y.data(), yp.data(), 1e4, data.data());
     benchmark::DoNotOptimize(data.data());
     benchmark::ClobberMemory();
   }
@@ -277,8 +277,9 @@ void BM_ZeroCrossingsCall(benchmark::State& state) {  // edrive::Model::zero_cro
   auto& chain = cached_chain(static_cast<int>(state.range(0)));
   std::vector<double> y, yp, g(static_cast<std::size_t>(std::max(1, chain.model.num_zero_crossings())));
   probe_state(chain.model.size(), y, yp);
+  edrive::Workspace ws = chain.model.make_workspace();
   for (auto _ : state) {
-    chain.model.zero_crossings(0.5, y.data(), yp.data(), g.data());
+    chain.model.zero_crossings(ws, 0.5, y.data(), yp.data(), g.data());
     benchmark::DoNotOptimize(g.data());
     benchmark::ClobberMemory();
   }

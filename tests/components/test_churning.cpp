@@ -192,22 +192,22 @@ TEST(SumpGeometry, DerivedDepthGivesTheSameLossAsTheGivenDepth) {
   EXPECT_NEAR(evaluate(c, m, kW, kT40).tau, evaluate(d, m, kW, kT40).tau, 1e-12);
 }
 
-// One operating point of `c` at (w, T) counted in its model's warning log.
-void count_at(const Component& c, const Model& m, double w, double T, const std::string& where) {
+// One operating point of `c` at (w, T) counted in `log`.
+void count_at(const Component& c, const Model& m, WarningLog& log, double w, double T, const std::string& where) {
   std::vector<double> y(static_cast<std::size_t>(c.num_slots()));
   y[static_cast<std::size_t>(c.find_port("flange")->slot)] = w;
   y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = T;
-  test::count_local_occasion(c, m, y, where);
+  test::count_local_occasion(c, m, log, y, where);
 }
 
 TEST(ChurningChangenet, ValidityWarningsAreCountedPerOperatingPoint) {
   Model m("bench");
   auto& c = m.add<ChurningChangenet>("churn");
-  const WarningLog& log = m.warning_log();
+  WarningLog log;
   // At 8000 rpm input, 40 degC (physics.md 6.2): Re = 37992 > 36000 and Re_A = 2268 > 2110; the geometric
   // ratio b/h_t0 = 48/6.12 = 7.84 is outside the printed 0.45..1.8 as well. Three warnings, at each of 5 points.
-  for (int i = 0; i < 5; ++i) count_at(c, m, kW, kT40, "40 degC");
-  count_at(c, m, kW, kT80, "80 degC");  // Re = 125917, Re_A = 7516: the same two ranges again
+  for (int i = 0; i < 5; ++i) count_at(c, m, log, kW, kT40, "40 degC");
+  count_at(c, m, log, kW, kT80, "80 degC");  // Re = 125917, Re_A = 7516: the same two ranges again
   ASSERT_EQ(log.entries().size(), 3u);
   EXPECT_EQ(log.occasions(Occasion::OperatingPoint), 6);
   const WarningEntry* re = test::find_warning(log, "10 < Re < 36000");
@@ -223,14 +223,14 @@ TEST(ChurningChangenet, ValidityWarningsAreCountedPerOperatingPoint) {
   EXPECT_EQ(bh->first, "40 degC: b/h_t0 = 7.84314");
   // Inside every speed-dependent range (w = 20 rad/s: Re = 8068, Fr = 4.63, Re_A = 481.6, Fr_A = 72.5) only the
   // geometric ratio holds.
-  count_at(c, m, 20.0, kT40, "slow");
+  count_at(c, m, log, 20.0, kT40, "slow");
   EXPECT_EQ(log.occasions(Occasion::OperatingPoint), 7);
   EXPECT_EQ(re->count, 6);
   EXPECT_EQ(bh->count, 7);
   // Evaluations while the log does not listen (the solver's trial states) do not report.
-  m.warning_log().clear();
+  log.clear();
   evaluate(c, m, kW, kT40);
-  m.warning_log().count_occasion(Occasion::OperatingPoint, "not listened to");
+  log.count_occasion(Occasion::OperatingPoint, "not listened to");
   EXPECT_TRUE(log.entries().empty());
 }
 
@@ -241,13 +241,15 @@ TEST(ChurningChangenet, DualEvaluationsDoNotReport) {
   std::vector<double> y(static_cast<std::size_t>(ns)), yp(y.size()), J(static_cast<std::size_t>(ns * nr));
   y[static_cast<std::size_t>(c.find_port("flange")->slot)] = kW;
   y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = kT40;
-  m.warning_log().listen(true);
-  c.local_jacobian(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), nullptr, 1.0, 0.0, J.data());
-  m.warning_log().listen(false);
-  m.warning_log().count_occasion(Occasion::OperatingPoint, "Jacobian only");
-  EXPECT_TRUE(m.warning_log().entries().empty());
-  count_at(c, m, kW, kT40, "residual");  // the same state through the double residual does report
-  EXPECT_EQ(m.warning_log().entries().size(), 3u);
+  WarningLog log;
+  {
+    const WarningListener listen(m, log);
+    c.local_jacobian(0.0, y.data(), yp.data(), m.parameters().data() + c.param_base(), nullptr, 1.0, 0.0, J.data());
+  }
+  log.count_occasion(Occasion::OperatingPoint, "Jacobian only");
+  EXPECT_TRUE(log.entries().empty());
+  count_at(c, m, log, kW, kT40, "residual");  // the same state through the double residual does report
+  EXPECT_EQ(log.entries().size(), 3u);
 }
 
 TEST(ChurningChangenet, NotImmersedGearIsReported) {
@@ -257,10 +259,11 @@ TEST(ChurningChangenet, NotImmersedGearIsReported) {
   spec.immersion = ImmersionSpec::rectangular_sump(1.2e-3, RectangularSump{0.30, 0.10, 0.213613});
   auto& c = m.add<ChurningChangenet>("dry", spec);
   const Local l = evaluate(c, m, kW, kT40);
+  WarningLog log;
   EXPECT_TRUE(std::isfinite(l.tau));
   EXPECT_GT(l.tau, 0.0);
-  count_at(c, m, kW, kT40, "dry");
-  const WarningEntry* e = test::find_warning(m.warning_log(), "not immersed");
+  count_at(c, m, log, kW, kT40, "dry");
+  const WarningEntry* e = test::find_warning(log, "not immersed");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->count, 1);
   EXPECT_NE(e->first.find("h_e = -0.06"), std::string::npos) << e->first;
@@ -280,7 +283,7 @@ TEST(ChurningChangenet, TransientRunCountsWarningsPerOutputTime) {
   m.connect(oil.port, c.heat_port);
   m.assemble();
   const Result r = TransientSolver(m, TransientOptions{}).simulate(0.0, TransientSolver::grid(0.0, 10.0, 1.0));
-  const WarningLog& log = m.warning_log();
+  const WarningLog& log = r.warnings;
   ASSERT_EQ(r.num_samples(), 11u);
   EXPECT_EQ(log.occasions(Occasion::OutputTime), 11);
   const WarningEntry* re = test::find_warning(log, "10 < Re < 36000");

@@ -264,6 +264,7 @@ TEST(Clutch, PowerBalanceInForwardSliding) { check_power_balance(-10.0, Friction
 // like the registry test (which sees only the registered initial mode), looping over all declared modes.
 void check_jacobian_all_modes(Model& m) {
   m.assemble_unchecked();
+  Workspace ws = m.make_workspace();
   const int n = m.size();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.2, 1.5);
@@ -278,7 +279,7 @@ void check_jacobian_all_modes(Model& m) {
     ++checked_modes;
     for (const auto& c : m.components()) {
       if (c->modes().empty() || c->modes()[0].name != "mode") continue;
-      m.modes()[static_cast<std::size_t>(c->layout().mode_base)] = mode;
+      ws.modes()[static_cast<std::size_t>(c->layout().mode_base)] = mode;
     }
     for (int trial = 0; trial < 2; ++trial) {
       std::vector<double> y(static_cast<std::size_t>(n)), yp(static_cast<std::size_t>(n));
@@ -290,17 +291,17 @@ void check_jacobian_all_modes(Model& m) {
       }
       const double cj = 3.0 + 7.0 * trial;
       std::vector<double> J(static_cast<std::size_t>(pat.nnz()));
-      m.jacobian(0.4, y.data(), yp.data(), cj, J.data());
+      m.jacobian(ws, 0.4, y.data(), yp.data(), cj, J.data());
       std::vector<double> Fp(static_cast<std::size_t>(n)), Fm(static_cast<std::size_t>(n));
       for (int col = 0; col < n; ++col) {
         const double h = 1e-6 * std::max(1.0, std::abs(y[static_cast<std::size_t>(col)]));
         auto yy = y, yyp = yp;
         yy[static_cast<std::size_t>(col)] += h;
         yyp[static_cast<std::size_t>(col)] += cj * h;
-        m.residual(0.4, yy.data(), yyp.data(), Fp.data());
+        m.residual(ws, 0.4, yy.data(), yyp.data(), Fp.data());
         yy[static_cast<std::size_t>(col)] -= 2.0 * h;
         yyp[static_cast<std::size_t>(col)] -= 2.0 * cj * h;
-        m.residual(0.4, yy.data(), yyp.data(), Fm.data());
+        m.residual(ws, 0.4, yy.data(), yyp.data(), Fm.data());
         for (int row = 0; row < n; ++row) {
           const double fd = (Fp[static_cast<std::size_t>(row)] - Fm[static_cast<std::size_t>(row)]) / (2.0 * h);
           const auto k = pat.find(row, col);

@@ -450,8 +450,9 @@ TEST(GearPair, OilTemperatureFromTheHeatPort) {
 
 // The gear pair's validity warnings at the bench's steady state (one operating point).
 std::vector<WarningEntry> warnings_at(Bench& b) {
-  b.m.count_warning_occasion(Occasion::OperatingPoint, [] { return std::string("p"); }, 0.0, b.res.y.data());
-  return b.m.warning_log().entries();
+  Workspace ws = b.m.make_workspace();
+  b.m.count_warning_occasion(ws, Occasion::OperatingPoint, [] { return std::string("p"); }, 0.0, b.res.y.data());
+  return ws.warning_log().entries();
 }
 
 TEST(GearPair, WarnsWhereTheStatedValidityOfItsLawsDoesNotHold) {

@@ -16,6 +16,7 @@ TEST(LossMapGearbox, WarnsBeyondTenPercentOfAnAxisSpanOutsideItsGrid) {
   Table3D table("test map", {T, w, tq}, std::vector<double>(8, 1.0), Interpolation::Linear, Extrapolation::Hold);
   Model m("car");
   auto& g = m.add<LossMapGearbox>("gearbox", 8.0, std::move(table));
+  WarningLog log;
   auto at = [&](double T_K, const std::string& where) {
     std::vector<double> y(static_cast<std::size_t>(g.num_slots()));
     y[static_cast<std::size_t>(g.find_port("flange_a")->slot)] = 8.0 * 100.0;
@@ -23,14 +24,14 @@ TEST(LossMapGearbox, WarnsBeyondTenPercentOfAnAxisSpanOutsideItsGrid) {
     y[static_cast<std::size_t>(g.find_port("heat_port")->slot)] = T_K;
     for (std::size_t s = 0; s < g.slots().size(); ++s)  // tau_b = -100 N m: the gearbox delivers T_out = 100 N m
       if (g.slots()[s].kind == SlotKind::OwnVariable) y[s] = -100.0;
-    test::count_local_occasion(g, m, y, where);
+    test::count_local_occasion(g, m, log, y, where);
   };
   at(383.0, "110 degC");  // 9.85 K above the grid: inside the margin
-  EXPECT_TRUE(m.warning_log().entries().empty());
+  EXPECT_TRUE(log.entries().empty());
   at(393.15, "120 degC");  // 20 K above
   at(263.0, "-10 degC");   // 10.15 K below
-  ASSERT_EQ(m.warning_log().entries().size(), 1u);
-  const WarningEntry& e = m.warning_log().entries()[0];
+  ASSERT_EQ(log.entries().size(), 1u);
+  const WarningEntry& e = log.entries()[0];
   EXPECT_EQ(e.source, "car.gearbox");
   EXPECT_EQ(e.count, 2);
   EXPECT_EQ(e.first, "120 degC: T = 120.0 degC, n_out = 955 rpm, T_out = 100 N m");

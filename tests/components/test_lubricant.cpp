@@ -38,9 +38,10 @@ std::vector<WarningEntry> oil_warnings_at(double T_C) {
   std::vector<double> y(static_cast<std::size_t>(c.num_slots()));
   y[static_cast<std::size_t>(c.find_port("flange")->slot)] = 20.0;
   y[static_cast<std::size_t>(c.find_port("heat_port")->slot)] = T_C + 273.15;
-  test::count_local_occasion(c, m, y, "point");
+  WarningLog log;
+  test::count_local_occasion(c, m, log, y, "point");
   std::vector<WarningEntry> out;
-  for (const auto& e : m.warning_log().entries())
+  for (const auto& e : log.entries())
     if (e.source == "lubricant BOT350M3") out.push_back(e);
   return out;
 }

@@ -63,14 +63,15 @@ TEST(VehicleBattery, PowerBeyondItsMaximumWarns) {
   std::vector<double> y(static_cast<std::size_t>(bat.num_slots()));
   const std::size_t p_slot = static_cast<std::size_t>(bat.find_port("P_el")->slot);
   y[p_slot] = 289e3 - 1.0;
-  test::count_local_occasion(bat, m, y, "t = 1 s");
-  EXPECT_TRUE(m.warning_log().entries().empty());
+  WarningLog log;
+  test::count_local_occasion(bat, m, log, y, "t = 1 s");
+  EXPECT_TRUE(log.entries().empty());
   y[p_slot] = 300e3;
-  test::count_local_occasion(bat, m, y, "t = 2 s");
-  ASSERT_EQ(m.warning_log().entries().size(), 1u);
-  EXPECT_EQ(m.warning_log().entries()[0].source, "hv.bat");
-  EXPECT_EQ(m.warning_log().entries()[0].count, 1);
-  EXPECT_EQ(m.warning_log().entries()[0].first, "t = 2 s: P_el = 300000 W");
+  test::count_local_occasion(bat, m, log, y, "t = 2 s");
+  ASSERT_EQ(log.entries().size(), 1u);
+  EXPECT_EQ(log.entries()[0].source, "hv.bat");
+  EXPECT_EQ(log.entries()[0].count, 1);
+  EXPECT_EQ(log.entries()[0].first, "t = 2 s: P_el = 300000 W");
 }
 
 }  // namespace

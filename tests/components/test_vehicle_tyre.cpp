@@ -26,7 +26,8 @@ struct TyreProbe {
     const auto [iw, fw] = m.across("t.tyre.hub.w");
     y[static_cast<std::size_t>(iv)] = v / fv;
     y[static_cast<std::size_t>(iw)] = w / fw;
-    m.residual(0.0, y.data(), yp.data(), F.data());
+    Workspace ws = m.make_workspace();
+    m.residual(ws, 0.0, y.data(), yp.data(), F.data());
     const int k = m.index_of("t.tyre." + out);
     // The output's equation row is the one matched to its unknown: find it by name.
     for (int row = 0; row < m.size(); ++row)

@@ -39,7 +39,7 @@ find_package(SuiteSparseKLU REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(EDRIVE_FUZZ_MODEL_SOURCES
   lib/component.cpp lib/model.cpp lib/parameter_set.cpp lib/registry.cpp lib/sparse_pattern.cpp
-  lib/system.cpp lib/warning_log.cpp
+  lib/system.cpp lib/warning_log.cpp lib/warning_listener.cpp
   components/losses/bearing_schaeffler.cpp components/losses/churning_changenet.cpp components/losses/churning_iso_tr14179.cpp
   components/losses/gear_pair.cpp components/losses/seal_iso_tr14179.cpp
   components/losses/shaft_statics.cpp components/losses/spin_loss_effects.cpp components/lubricant/lubricant.cpp

@@ -53,6 +53,7 @@ TEST_P(ComponentJacobian, MatchesCentralDifferencesAndPatternHoldsEveryNonZero) 
   const SparsePattern& pat = m.jacobian_pattern();
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.2, 1.5);
+  Workspace ws = m.make_workspace();
   for (int trial = 0; trial < 3; ++trial) {
     std::vector<double> y(static_cast<std::size_t>(n)), yp(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
@@ -64,17 +65,17 @@ TEST_P(ComponentJacobian, MatchesCentralDifferencesAndPatternHoldsEveryNonZero) 
     const double t = 0.3 + 0.4 * trial;
     const double cj = 0.5 + 10.0 * trial;
     std::vector<double> J(static_cast<std::size_t>(pat.nnz()));
-    m.jacobian(t, y.data(), yp.data(), cj, J.data());
+    m.jacobian(ws, t, y.data(), yp.data(), cj, J.data());
     std::vector<double> Fp(static_cast<std::size_t>(n)), Fm(static_cast<std::size_t>(n));
     for (int col = 0; col < n; ++col) {
       const double h = 1e-6 * std::max(1.0, std::abs(y[static_cast<std::size_t>(col)]));
       auto yy = y, yyp = yp;
       yy[static_cast<std::size_t>(col)] += h;
       yyp[static_cast<std::size_t>(col)] += cj * h;
-      m.residual(t, yy.data(), yyp.data(), Fp.data());
+      m.residual(ws, t, yy.data(), yyp.data(), Fp.data());
       yy[static_cast<std::size_t>(col)] -= 2.0 * h;
       yyp[static_cast<std::size_t>(col)] -= 2.0 * cj * h;
-      m.residual(t, yy.data(), yyp.data(), Fm.data());
+      m.residual(ws, t, yy.data(), yyp.data(), Fm.data());
       for (int row = 0; row < n; ++row) {
         const double fd = (Fp[static_cast<std::size_t>(row)] - Fm[static_cast<std::size_t>(row)]) / (2.0 * h);
         const auto k = pat.find(row, col);
@@ -110,8 +111,8 @@ TEST_P(ComponentJacobian, PatternHoldsEveryNonZeroInEveryMode) {
   std::bernoulli_distribution flip(0.5);
   int outside = 0;
   for (const auto& [mode, value] : mode_values) {
-    m.reset_modes();
-    if (mode >= 0) m.modes()[static_cast<std::size_t>(mode)] = value;
+    Workspace ws = m.make_workspace();  // the initial modes, one switched
+    if (mode >= 0) ws.modes()[static_cast<std::size_t>(mode)] = value;
     for (int trial = 0; trial < 4; ++trial) {
       std::vector<double> y(static_cast<std::size_t>(n)), yp(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) {
@@ -125,10 +126,10 @@ TEST_P(ComponentJacobian, PatternHoldsEveryNonZeroInEveryMode) {
         auto yy = y, yyp = yp;
         yy[static_cast<std::size_t>(col)] += h;
         yyp[static_cast<std::size_t>(col)] += h;
-        m.residual(0.5, yy.data(), yyp.data(), Fp.data());
+        m.residual(ws, 0.5, yy.data(), yyp.data(), Fp.data());
         yy[static_cast<std::size_t>(col)] -= 2.0 * h;
         yyp[static_cast<std::size_t>(col)] -= 2.0 * h;
-        m.residual(0.5, yy.data(), yyp.data(), Fm.data());
+        m.residual(ws, 0.5, yy.data(), yyp.data(), Fm.data());
         for (int row = 0; row < n; ++row) {
           const double fd = (Fp[static_cast<std::size_t>(row)] - Fm[static_cast<std::size_t>(row)]) / (2.0 * h);
           if (pat.find(row, col) >= 0 || !std::isfinite(fd) || std::abs(fd) < 1e-9) continue;
@@ -140,7 +141,6 @@ TEST_P(ComponentJacobian, PatternHoldsEveryNonZeroInEveryMode) {
       }
     }
   }
-  m.reset_modes();
   EXPECT_EQ(outside, 0);
 }
 
@@ -157,8 +157,9 @@ TEST_P(ComponentJacobian, ParameterDerivativesMatchCentralDifferences) {
   // A parameter whose value lies within h of its range's edge cannot take a central difference: it is skipped, but
   // counted and named, so that a change of defaults or ranges cannot quietly leave a component's parameters untested.
   std::vector<std::string> skipped;
+  Workspace ws = m.make_workspace();
   for (int p = 0; p < static_cast<int>(m.parameters().size()); ++p) {
-    m.residual_param_derivative(0.4, y.data(), yp.data(), p, dp.data());
+    m.residual_param_derivative(ws, 0.4, y.data(), yp.data(), p, dp.data());
     const double v = m.parameters().value(p);
     const double h = 1e-6 * std::max(1.0, std::abs(v));
     const auto& range = m.parameters().info(p).range;
@@ -167,9 +168,9 @@ TEST_P(ComponentJacobian, ParameterDerivativesMatchCentralDifferences) {
       continue;
     }
     m.parameters().set(p, v + h);
-    m.residual(0.4, y.data(), yp.data(), Fp.data());
+    m.residual(ws, 0.4, y.data(), yp.data(), Fp.data());
     m.parameters().set(p, v - h);
-    m.residual(0.4, y.data(), yp.data(), Fm.data());
+    m.residual(ws, 0.4, y.data(), yp.data(), Fm.data());
     m.parameters().set(p, v);
     for (int row = 0; row < n; ++row) {
       const double fd = (Fp[static_cast<std::size_t>(row)] - Fm[static_cast<std::size_t>(row)]) / (2.0 * h);

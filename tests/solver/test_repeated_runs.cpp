@@ -1,5 +1,5 @@
-// The run state of a transient solve: every simulate() starts from the model's declared initial modes, so a
-// repeated run on a model that an earlier run left switched is the same run; an event on an output time is
+// The run state of a transient solve: every simulate() starts from the model's declared initial modes (a fresh
+// workspace), so a repeated run after one that ended switched is the same run; an event on an output time is
 // recorded at that time.
 #include <gtest/gtest.h>
 
@@ -41,10 +41,10 @@ TEST(RepeatedRuns, SecondRunStartsFromTheInitialModes) {
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
   TransientSolver solver(m, opt);
-  const std::vector<int> initial_modes = m.modes();
+  const std::vector<int> initial_modes = m.make_workspace().modes();
   const auto grid = TransientSolver::grid(0.0, 8.0, 0.5);
   const Result first = solver.simulate(0.0, grid);
-  ASSERT_NE(m.modes(), initial_modes);  // the first run left the switch on
+  ASSERT_NE(solver.final_modes(), initial_modes);  // the first run ended with the switch on
   const Result second = solver.simulate(0.0, grid);
 
   ASSERT_EQ(second.events.size(), 1u);
