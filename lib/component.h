@@ -185,8 +185,9 @@ class Component {
   void declare_zero_crossings(int n) { num_zero_crossings_ = n; }
 
   // Reports a warning for the user (e.g. a correlation used outside its validity range) into the warning log
-  // that listens (listening_warning_log()); call it from the double evaluation of the residual whenever the condition holds: the log
-  // counts the occasions (operating points, output times) it holds at and shows each distinct warning once.
+  // that listens (listening_warning_log()); call it from the double evaluation of the residual whenever the
+  // condition holds: the log counts the occasions (operating points, output times) it holds at and shows each
+  // distinct warning once.
   // `message` is fixed text (it identifies the warning); `detail` formats the values at this evaluation,
   // only while the log listens (so the check costs nothing at the solver's trial states).
   void warn(std::string_view message) const {

@@ -183,9 +183,10 @@ class Model : public System {
   std::vector<FixedSlot> flat_fixed_;
   std::vector<double> flat_factors_;
   // The residual's assembly transposed: for equation row i, the local rows (indices into the workspace's local
-  // rows, one per entry of flat_rows_) that add to it, in component order. The components first write all their local residuals, then each row sums its
-  // sources in a register: scattering F[row] += r component by component made every node-balance row a chain of
-  // dependent loads and stores (half of Model::residual's time on the chain benchmark).
+  // rows, one per entry of flat_rows_) that add to it, in component order. The components first write all their
+  // local residuals, then each row sums its sources in a register: scattering F[row] += r component by component
+  // made every node-balance row a chain of dependent loads and stores (half of Model::residual's time on the
+  // chain benchmark).
   std::vector<int> row_source_ptr_, row_source_;
 
   ParameterSet params_;

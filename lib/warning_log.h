@@ -6,7 +6,8 @@
 // components at such a state (Model::count_warning_occasion); reports from the solver's trial states (Newton
 // iterates, rejected steps, the structural probe) are not heard, so a warning counts where the result holds.
 //
-// The state lives in the Model for now; the API is small so that it can move into a per-run workspace.
+// The log of a run lives in its Workspace (lib/workspace.h); a WarningListener (lib/warning_listener.h) lets the
+// components report into it while the model evaluates them at an occasion.
 #pragma once
 
 #include <string>

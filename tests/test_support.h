@@ -43,20 +43,6 @@ inline void count_local_occasion(const Component& c, const Model& m, WarningLog&
   log.count_occasion(Occasion::OperatingPoint, where);
 }
 
-// Residual and Jacobian of an assembled model in one workspace of its own (for tests that probe a model's
-// evaluation directly rather than through a solver).
-struct Evaluation {
-  explicit Evaluation(const Model& model) : m(model), ws(model.make_workspace()) {}
-  void residual(double t, const std::vector<double>& y, const std::vector<double>& yp, std::vector<double>& F) {
-    m.residual(ws, t, y.data(), yp.data(), F.data());
-  }
-  void jacobian(double t, const std::vector<double>& y, const std::vector<double>& yp, double cj, std::vector<double>& J) {
-    m.jacobian(ws, t, y.data(), yp.data(), cj, J.data());
-  }
-  const Model& m;
-  Workspace ws;
-};
-
 // The entry of `log` whose message contains `fragment`; nullptr if none.
 inline const WarningEntry* find_warning(const WarningLog& log, const std::string& fragment) {
   for (const auto& e : log.entries())

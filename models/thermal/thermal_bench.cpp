@@ -130,7 +130,8 @@ std::vector<double> ThermalBench::output_times() const {
 
 ThermalRunResult ThermalBench::simulate() {
   const auto t_wall = std::chrono::steady_clock::now();
-  TransientSolver solver(model_, options_.solver);  // a fresh workspace per run: the modes start at their initial values
+  // The solver runs in a fresh workspace: the modes start at their initial values on every run.
+  TransientSolver solver(model_, options_.solver);
   if (!options_.sensitivity_params.empty()) {
     SensitivityOptions so;
     so.error_control = options_.sensitivity_error_control;
