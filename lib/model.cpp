@@ -535,10 +535,16 @@ Workspace Model::make_workspace() const {
   return Workspace(*this, initial_modes_, flat_rows_.size(), scratch_size_, unknowns_.size(), equations_.size());
 }
 
+namespace {
+// Out of line and cold: the check sits in every residual call.
+[[noreturn]] [[gnu::cold]] [[gnu::noinline]] void throw_foreign_workspace(const std::string& model, const Workspace& ws) {
+  throw ModelError(fmt::format("model '{}' evaluated with a workspace of model '{}'", model, ws.model().name()));
+}
+}  // namespace
+
 // A workspace's buffers are sized for its own model: another model's would be overrun.
 void Model::check_owner(const Workspace& ws) const {
-  if (&ws.model() != this)
-    throw ModelError(fmt::format("model '{}' evaluated with a workspace of model '{}'", prefix_, ws.model().name()));
+  if (&ws.model() != this) [[unlikely]] throw_foreign_workspace(prefix_, ws);
 }
 
 void Model::count_warning_occasion(Workspace& ws, Occasion kind, const std::function<std::string()>& where, double t,
