@@ -26,20 +26,21 @@ struct FactorisedState {
   std::vector<double> y, p;
   std::vector<int> modes;
 
-  bool matches(const Model& m, double t_now, const std::vector<double>& y_now) const {
-    return valid && t == t_now && y == y_now && p == m.parameters().values() && modes == m.modes();
+  bool matches(const Model& m, const Workspace& ws, double t_now, const std::vector<double>& y_now) const {
+    return valid && t == t_now && y == y_now && p == m.parameters().values() && modes == ws.modes();
   }
-  void take(const Model& m, double t_now, const std::vector<double>& y_now) {
+  void take(const Model& m, const Workspace& ws, double t_now, const std::vector<double>& y_now) {
     valid = true;
     t = t_now;
     y = y_now;
     p = m.parameters().values();
-    modes = m.modes();
+    modes = ws.modes();
   }
 };
 
 struct SteadyStateSolver::Impl {
-  Impl(Model& m, const SteadyStateOptions& o) : model(m), options(o), klu(m.jacobian_pattern()), data(static_cast<std::size_t>(m.jacobian_pattern().nnz())) {}
+  Impl(Model& m, Workspace& w, const SteadyStateOptions& o)
+      : model(m), ws(w), options(o), klu(m.jacobian_pattern()), data(static_cast<std::size_t>(m.jacobian_pattern().nnz())) {}
 
   void resize(std::size_t n);
   bool refresh(double t, const std::vector<double>& y, std::string& why);
@@ -48,6 +49,7 @@ struct SteadyStateSolver::Impl {
   void finish(double t, std::vector<double>& y, double norm0, SteadyStateResult& res);
 
   Model& model;
+  Workspace& ws;  // the solver's (SteadyStateSolver::workspace_)
   const SteadyStateOptions& options;
   KluFactorization klu;
   bool factored = false;  // klu holds a factorisation of dF/dy at some earlier state
@@ -55,9 +57,16 @@ struct SteadyStateSolver::Impl {
   std::vector<double> data, zero, F, Ft, dx, trial, row_scale;
 };
 
-SteadyStateSolver::SteadyStateSolver(Model& model, SteadyStateOptions options) : model_(model), options_(options) {
-  if (!model_.assembled()) model_.assemble();
-  impl_ = new Impl(model_, options_);
+namespace {
+Model& assembled(Model& model) {
+  if (!model.assembled()) model.assemble();
+  return model;
+}
+}  // namespace
+
+SteadyStateSolver::SteadyStateSolver(Model& model, SteadyStateOptions options)
+    : model_(model), options_(options), workspace_(assembled(model).make_workspace()) {
+  impl_ = new Impl(model_, workspace_, options_);
 }
 
 SteadyStateSolver::~SteadyStateSolver() { delete impl_; }
@@ -96,7 +105,7 @@ void SteadyStateSolver::Impl::resize(std::size_t n) {
 // dF/dy at y, its row scales and its factorisation.
 bool SteadyStateSolver::Impl::refresh(double t, const std::vector<double>& y, std::string& why) {
   sensitivity_state.valid = false;
-  model.jacobian(t, y.data(), zero.data(), 0.0, data.data());
+  model.jacobian(ws, t, y.data(), zero.data(), 0.0, data.data());
   row_scales(model.jacobian_pattern(), data, row_scale);
   factored = klu.factor(data);
   if (factored) return true;
@@ -123,7 +132,7 @@ double SteadyStateSolver::Impl::line_search(double t, const std::vector<double>&
   double norm1 = INFINITY;
   for (int ls = 0; ls < 12; ++ls) {
     for (std::size_t i = 0; i < y.size(); ++i) trial[i] = y[i] + alpha * dx[i];
-    model.residual(t, trial.data(), zero.data(), Ft.data());
+    model.residual(ws, t, trial.data(), zero.data(), Ft.data());
     norm1 = scaled_norm(Ft, row_scale);
     if (norm1 <= (1.0 - 1e-4 * alpha) * norm0 || norm1 < 1e-14) break;
     alpha *= 0.5;
@@ -135,7 +144,7 @@ double SteadyStateSolver::Impl::line_search(double t, const std::vector<double>&
 // can do (e.g. speeds related by a gear ratio that is not exact in binary); then y stays.
 void SteadyStateSolver::Impl::finish(double t, std::vector<double>& y, double norm0, SteadyStateResult& res) {
   for (std::size_t i = 0; i < y.size(); ++i) trial[i] = y[i] + dx[i];
-  model.residual(t, trial.data(), zero.data(), Ft.data());
+  model.residual(ws, t, trial.data(), zero.data(), Ft.data());
   const double norm1 = scaled_norm(Ft, row_scale);
   res.residual_norm = norm0;
   if (norm1 <= norm0) {
@@ -147,7 +156,7 @@ void SteadyStateSolver::Impl::finish(double t, std::vector<double>& y, double no
 bool SteadyStateSolver::newton(double t, std::vector<double>& y, SteadyStateResult& res, std::string& why) {
   Impl& m = *impl_;
   m.resize(y.size());
-  model_.residual(t, y.data(), m.zero.data(), m.F.data());
+  model_.residual(workspace_, t, y.data(), m.zero.data(), m.F.data());
   bool fresh = false;  // the factorisation is of dF/dy at this y
   if (!m.factored) {
     if (!m.refresh(t, y, why)) return false;
@@ -207,14 +216,15 @@ SteadyStateResult SteadyStateSolver::solve(double t, const std::vector<double>& 
   TransientSolver transient(model_, TransientOptions{});
   std::vector<double> yp0(static_cast<std::size_t>(n), 0.0);
   Result r;
-  // The settling transient is a means to the steady state, not a run: its output times are no occasions.
-  const WarningLog warnings_before = model_.warning_log();
+  // The settling transient is a means to the steady state, not a run: its output times are counted in its own
+  // workspace, not in this solver's log.
   try {
     r = transient.simulate(t, {t + options_.fallback_duration_s}, guess, yp0);
   } catch (const Error& e) {
     throw SolverError(fmt::format("steady state of model '{}' failed: {}; the transient fallback failed too: {}", model_.name(), why, e.what()));
   }
-  model_.warning_log() = warnings_before;
+  // Newton polishes in the modes the transient settled in (and later solves keep them).
+  workspace_.modes() = transient.final_modes();
   const auto last = r.num_samples() - 1;
   for (int i = 0; i < n; ++i) res.y[static_cast<std::size_t>(i)] = r.value(last, i);
   std::string why2;
@@ -227,15 +237,15 @@ std::vector<double> SteadyStateSolver::sensitivity(double t, const std::vector<d
   const int n = model_.size();
   const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
   Impl& m = *impl_;
-  if (!m.sensitivity_state.matches(model_, t, y)) {
+  if (!m.sensitivity_state.matches(model_, workspace_, t, y)) {
     m.sensitivity_state.valid = false;
-    model_.jacobian(t, y.data(), zero.data(), 0.0, m.data.data());
+    model_.jacobian(workspace_, t, y.data(), zero.data(), 0.0, m.data.data());
     m.factored = m.klu.factor(m.data);
     if (!m.factored) throw SolverError("sensitivity: steady-state Jacobian is singular");
-    m.sensitivity_state.take(model_, t, y);
+    m.sensitivity_state.take(model_, workspace_, t, y);
   }
   std::vector<double> rhs(static_cast<std::size_t>(n));
-  model_.residual_param_derivative(t, y.data(), zero.data(), param, rhs.data());
+  model_.residual_param_derivative(workspace_, t, y.data(), zero.data(), param, rhs.data());
   for (auto& v : rhs) v = -v;
   impl_->klu.solve(rhs);
   return rhs;
