@@ -210,38 +210,9 @@ std::vector<std::size_t> all_runs(std::size_t n) {
   return v;
 }
 
-}  // namespace
-
-TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vector<BenchRun>& runs, const TimeSeriesOptions& options) {
-  if (runs.empty()) throw InputError("diagnose --runs: no temperature run given");
-  TimeSeriesOptions o = options;
-  if (o.effects.empty()) o.effects = default_time_series_effects(ThermalBench(spec, runs.front(), o.bench).model());
-  for (const auto& run : runs)
-    if (!run.has_measured_oil())
-      throw InputError(fmt::format("{}: no measured oil temperature (column 'oil_temp_C'): nothing to diagnose", run.source));
-  if (!(o.sigma_K > 0.0)) throw InputError(fmt::format("diagnose --runs: sigma must be > 0 K (got {})", o.sigma_K));
-  if (o.effects.empty()) throw InputError("diagnose --runs: the model carries no candidate effect");
-  for (const auto& id : o.effects) (void)time_series_effect(id);
-  const Evaluator ev{spec, runs, o};
-  const std::vector<std::size_t> every = all_runs(runs.size());
-
-  // Nominal model: residuals and the signatures of every candidate.
-  std::vector<RunData> data;
-  for (std::size_t k = 0; k < runs.size(); ++k) data.push_back(ev.run(k, {}, {}, o.effects, nullptr, false));
-  TimeSeriesReport rep;
-  rep.runs = static_cast<int>(runs.size());
-  rep.sigma_K = o.sigma_K;
-  const LinearFit f0 = fit(data, {}, every);
-  rep.samples = static_cast<int>(f0.n);
-  rep.rms_before_K = std::sqrt(f0.chi2 / static_cast<double>(f0.n)) * o.sigma_K;
-  {
-    const Stack s = stack(data, {}, every);
-    rep.mean_before_K = s.r.mean() * o.sigma_K;
-  }
-  rep.rho1_before = f0.rho1;
-  rep.cv_rms_before_K = cv_rms(data, {}) * o.sigma_K;
-
-  // Screening, one effect at a time.
+// Screening, one effect at a time, ranked by cross-validated RMS.
+void screen(const std::vector<RunData>& data, const TimeSeriesOptions& o, const LinearFit& f0, const std::vector<std::size_t>& every,
+            TimeSeriesReport& rep) {
   const int m = static_cast<int>(o.effects.size());
   rep.screening_ids = o.effects;
   for (int j = 0; j < m; ++j) {
@@ -262,33 +233,52 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
   std::sort(rep.screening.begin(), rep.screening.end(), [](const auto& a, const auto& b) { return a.cv_rms_K < b.cv_rms_K; });
   for (std::size_t k = 0; k < rep.screening.size(); ++k) rep.screening[k].rank = static_cast<int>(k) + 1;
 
-  // Signature cosines and confounded groups.
-  {
-    const Stack s = stack(data, [&] { std::vector<int> c(static_cast<std::size_t>(m)); for (int j = 0; j < m; ++j) c[static_cast<std::size_t>(j)] = j; return c; }(), every);
-    rep.signature_cos.assign(static_cast<std::size_t>(m), std::vector<double>(static_cast<std::size_t>(m), 0.0));
-    for (int a = 0; a < m; ++a)
-      for (int b = 0; b < m; ++b) {
-        const double na = s.X.col(a).norm(), nb = s.X.col(b).norm();
-        rep.signature_cos[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = na > 0 && nb > 0 ? s.X.col(a).dot(s.X.col(b)) / (na * nb) : 0.0;
-      }
-    std::vector<bool> used(static_cast<std::size_t>(m), false);
-    for (int a = 0; a < m; ++a) {
-      if (used[static_cast<std::size_t>(a)]) continue;
-      std::vector<std::string> g = {o.effects[static_cast<std::size_t>(a)]};
-      for (int b = a + 1; b < m; ++b)
-        if (!used[static_cast<std::size_t>(b)] && std::abs(rep.signature_cos[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)]) > o.confound_cos) {
-          g.push_back(o.effects[static_cast<std::size_t>(b)]);
-          used[static_cast<std::size_t>(b)] = true;
-        }
-      if (g.size() > 1) rep.confounded_groups.push_back(g);
-    }
-  }
+}
 
-  // Forward selection with the gates.
+// Signature cosines between the screened effects and the groups alike beyond o.confound_cos.
+void group_confounded(const std::vector<RunData>& data, const TimeSeriesOptions& o, const std::vector<std::size_t>& every,
+                      TimeSeriesReport& rep) {
+  const int m = static_cast<int>(o.effects.size());
+  const Stack s = stack(data, [&] { std::vector<int> c(static_cast<std::size_t>(m)); for (int j = 0; j < m; ++j) c[static_cast<std::size_t>(j)] = j; return c; }(), every);
+  rep.signature_cos.assign(static_cast<std::size_t>(m), std::vector<double>(static_cast<std::size_t>(m), 0.0));
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b) {
+      const double na = s.X.col(a).norm(), nb = s.X.col(b).norm();
+      rep.signature_cos[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = na > 0 && nb > 0 ? s.X.col(a).dot(s.X.col(b)) / (na * nb) : 0.0;
+    }
+  std::vector<bool> used(static_cast<std::size_t>(m), false);
+  for (int a = 0; a < m; ++a) {
+    if (used[static_cast<std::size_t>(a)]) continue;
+    std::vector<std::string> g = {o.effects[static_cast<std::size_t>(a)]};
+    for (int b = a + 1; b < m; ++b)
+      if (!used[static_cast<std::size_t>(b)] && std::abs(rep.signature_cos[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)]) > o.confound_cos) {
+        g.push_back(o.effects[static_cast<std::size_t>(b)]);
+        used[static_cast<std::size_t>(b)] = true;
+      }
+    if (g.size() > 1) rep.confounded_groups.push_back(g);
+  }
+}
+
+// The forward selection's outcome: the selected candidates (indices into o.effects), what was accepted, and the
+// cross-validated RMS (in sigma) and fit of the last accepted set.
+struct Selection {
   std::vector<int> sel;
-  double cv_cur = rep.cv_rms_before_K / o.sigma_K;
-  LinearFit f_cur = f0;
   std::vector<TimeSeriesAccepted> acc;
+  double cv_cur = 0.0;
+  LinearFit f_cur;
+};
+
+// Forward selection with the gates (CV gain, delta-BIC, plausible beta).
+Selection select_forward(const std::vector<RunData>& data, const TimeSeriesOptions& o, const LinearFit& f0, double cv_before_K,
+                         const std::vector<std::size_t>& every) {
+  const int m = static_cast<int>(o.effects.size());
+  Selection out;
+  std::vector<int>& sel = out.sel;
+  std::vector<TimeSeriesAccepted>& acc = out.acc;
+  double& cv_cur = out.cv_cur;
+  LinearFit& f_cur = out.f_cur;
+  cv_cur = cv_before_K / o.sigma_K;
+  f_cur = f0;
   while (static_cast<int>(sel.size()) < o.max_effects) {
     int best = -1;
     double best_cv = 1e300;
@@ -323,9 +313,16 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
     f_cur = f;
   }
 
-  // Nonlinear refit of the selected set through the model.
+  return out;
+}
+
+// Nonlinear refit of the selected set through the model (Gauss-Newton with re-simulated sensitivities).
+void refit_selected(const Evaluator& ev, std::size_t num_runs, const TimeSeriesOptions& o, const std::vector<std::size_t>& every,
+                    Selection& s, TimeSeriesReport& rep) {
+  const auto& sel = s.sel;
+  auto& acc = s.acc;
   rep.rms_after_K = rep.rms_before_K;
-  rep.cv_rms_after_K = cv_cur * o.sigma_K;
+  rep.cv_rms_after_K = s.cv_cur * o.sigma_K;
   if (!sel.empty()) {
     std::vector<std::string> ids;
     std::vector<double> betas;
@@ -336,7 +333,7 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
     LinearFit fl;
     for (int it = 0; it < o.refit_iterations; ++it) {
       std::vector<RunData> d;
-      for (std::size_t k = 0; k < runs.size(); ++k) d.push_back(ev.run(k, ids, betas, ids, nullptr, false));
+      for (std::size_t k = 0; k < num_runs; ++k) d.push_back(ev.run(k, ids, betas, ids, nullptr, false));
       std::vector<int> cols(ids.size());
       for (std::size_t q = 0; q < ids.size(); ++q) cols[q] = static_cast<int>(q);
       fl = fit(d, cols, every);
@@ -355,65 +352,61 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
       acc[q].se = fl.se(static_cast<long>(q));
     }
   }
-  rep.accepted = acc;
+}
 
-  // The alternative explanation: the three heat-transfer coefficients refitted alone (Gauss-Newton in ln alpha).
-  {
-    ThermalBench probe(spec, runs.front(), o.bench);
-    HeatTransferRefit h;
-    h.params = probe.nodes().alpha_params;
-    for (const auto& p : h.params) h.nominal.push_back(probe.parameter(p));
-    std::vector<double> alpha = h.nominal;
-    double rms = rep.rms_before_K;
-    double rho = f0.rho1;
-    long n = f0.n;
-    for (int it = 0; it < 6; ++it) {
-      std::vector<RunData> d;
-      for (std::size_t k = 0; k < runs.size(); ++k) d.push_back(ev.run(k, {}, {}, {}, &alpha, true));
-      const Stack s = stack(d, {0, 1, 2}, every, true);
-      rms = std::sqrt(s.r.squaredNorm() / static_cast<double>(s.r.size())) * o.sigma_K;
-      rho = lag1(s.r, s.run_start);
-      n = s.r.size();
-      const Eigen::VectorXd dx = lstsq(s.X, s.r);
-      double mx = 0.0;
-      for (std::size_t a = 0; a < alpha.size(); ++a) {
-        // Bounded: a factor 5 either way of the data file's value (beyond it the coefficient is not a
-        // heat-transfer coefficient of this box any more, and the oil trace alone cannot bound it).
-        const double lo = std::log(h.nominal[a] / 5.0), hi = std::log(h.nominal[a] * 5.0);
-        const double x = std::clamp(std::log(alpha[a]) + std::clamp(dx(static_cast<long>(a)), -1.0, 1.0), lo, hi);
-        mx = std::max(mx, std::abs(x - std::log(alpha[a])));
-        alpha[a] = std::exp(x);
-      }
-      if (mx < 1e-4) break;
-    }
+// The alternative explanation: the three heat-transfer coefficients refitted alone (Gauss-Newton in ln alpha).
+HeatTransferRefit refit_heat_transfer_only(const gearbox::GearboxSpec& spec, const std::vector<BenchRun>& runs, const Evaluator& ev,
+                                           const TimeSeriesOptions& o, const LinearFit& f0, double rms_before_K,
+                                           const std::vector<std::size_t>& every) {
+  ThermalBench probe(spec, runs.front(), o.bench);
+  HeatTransferRefit h;
+  h.params = probe.nodes().alpha_params;
+  for (const auto& p : h.params) h.nominal.push_back(probe.parameter(p));
+  std::vector<double> alpha = h.nominal;
+  double rms = rms_before_K;
+  double rho = f0.rho1;
+  long n = f0.n;
+  for (int it = 0; it < 6; ++it) {
     std::vector<RunData> d;
-    for (std::size_t k = 0; k < runs.size(); ++k) d.push_back(ev.run(k, {}, {}, {}, &alpha, false));
-    const LinearFit fa = fit(d, {}, every);
-    rms = std::sqrt(fa.chi2 / static_cast<double>(fa.n)) * o.sigma_K;
-    rho = fa.rho1;
-    n = fa.n;
-    h.fitted = alpha;
-    h.rms_K = rms;
-    const double n_eff = effective_sample_size(static_cast<double>(n), rho);
-    h.reaches_noise_floor = rms <= o.sigma_K * std::sqrt(1.0 + 2.33 * std::sqrt(2.0 / n_eff));
-    rep.heat_transfer_only = h;
+    for (std::size_t k = 0; k < runs.size(); ++k) d.push_back(ev.run(k, {}, {}, {}, &alpha, true));
+    const Stack s = stack(d, {0, 1, 2}, every, true);
+    rms = std::sqrt(s.r.squaredNorm() / static_cast<double>(s.r.size())) * o.sigma_K;
+    rho = lag1(s.r, s.run_start);
+    n = s.r.size();
+    const Eigen::VectorXd dx = lstsq(s.X, s.r);
+    double mx = 0.0;
+    for (std::size_t a = 0; a < alpha.size(); ++a) {
+      // Bounded: a factor 5 either way of the data file's value (beyond it the coefficient is not a
+      // heat-transfer coefficient of this box any more, and the oil trace alone cannot bound it).
+      const double lo = std::log(h.nominal[a] / 5.0), hi = std::log(h.nominal[a] * 5.0);
+      const double x = std::clamp(std::log(alpha[a]) + std::clamp(dx(static_cast<long>(a)), -1.0, 1.0), lo, hi);
+      mx = std::max(mx, std::abs(x - std::log(alpha[a])));
+      alpha[a] = std::exp(x);
+    }
+    if (mx < 1e-4) break;
   }
+  std::vector<RunData> d;
+  for (std::size_t k = 0; k < runs.size(); ++k) d.push_back(ev.run(k, {}, {}, {}, &alpha, false));
+  const LinearFit fa = fit(d, {}, every);
+  rms = std::sqrt(fa.chi2 / static_cast<double>(fa.n)) * o.sigma_K;
+  rho = fa.rho1;
+  n = fa.n;
+  h.fitted = alpha;
+  h.rms_K = rms;
+  const double n_eff = effective_sample_size(static_cast<double>(n), rho);
+  h.reaches_noise_floor = rms <= o.sigma_K * std::sqrt(1.0 + 2.33 * std::sqrt(2.0 / n_eff));
+  return h;
+}
 
-  // Unexplained: still outside the noise band after the selection.
-  {
-    const double band = o.sigma_K * std::sqrt(1.0 + 2.33 * std::sqrt(2.0 / std::max(1.0, f_cur.n_eff)));
-    rep.noise_floor_rms_K = band;
-    rep.unexplained = rep.rms_after_K > band;
-  }
-
-  // Text.
+// The report's text.
+std::string report_text(const TimeSeriesReport& rep, const TimeSeriesOptions& o, const LinearFit& f0, std::size_t num_runs) {
   std::string t;
   t += fmt::format("diagnosis on {} temperature run(s), {} samples (every {:.0f} s), sigma {:.2f} K\n", rep.runs, rep.samples,
                    o.subsample_s, o.sigma_K);
   t += fmt::format("where it fails: oil temperature RMS {:.2f} K (mean {:+.2f} K), lag-1 autocorrelation {:.2f} "
                    "(effective samples {:.0f} of {}), cross-validated RMS {:.2f} K ({})\n",
                    rep.rms_before_K, rep.mean_before_K, rep.rho1_before, f0.n_eff, f0.n, rep.cv_rms_before_K,
-                   runs.size() >= 2 ? "leave one run out" : "the run's two halves");
+                   num_runs >= 2 ? "leave one run out" : "the run's two halves");
   t += "screening (one effect at a time; SE autocorrelation-aware):\n";
   t += fmt::format("  {:>4} {:<22} {:>10} {:>9} {:>8} {:>9} {:>9} {:>9}  {}\n", "rank", "effect", "beta", "SE", "RMS K",
                    "CV RMS K", "explained", "dBIC", "plausible");
@@ -435,7 +428,54 @@ TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vect
   t += "heat-transfer coefficients refitted alone (the alternative explanation):";
   for (std::size_t a = 0; a < h.params.size(); ++a) t += fmt::format(" {:.0f} -> {:.0f}", h.nominal[a], h.fitted[a]);
   t += fmt::format(" W/(m2 K); RMS {:.2f} K: {}\n", h.rms_K, h.reaches_noise_floor ? "reaches the noise floor" : "does not reach the noise floor");
-  rep.text = t;
+  return t;
+}
+
+}  // namespace
+
+TimeSeriesReport diagnose_runs(const gearbox::GearboxSpec& spec, const std::vector<BenchRun>& runs, const TimeSeriesOptions& options) {
+  if (runs.empty()) throw InputError("diagnose --runs: no temperature run given");
+  for (const auto& run : runs)
+    if (!run.has_measured_oil())
+      throw InputError(fmt::format("{}: no measured oil temperature (column 'oil_temp_C'): nothing to diagnose", run.source));
+  if (!(options.sigma_K > 0.0)) throw InputError(fmt::format("diagnose --runs: sigma must be > 0 K (got {})", options.sigma_K));
+  TimeSeriesOptions o = options;
+  if (o.effects.empty()) o.effects = default_time_series_effects(ThermalBench(spec, runs.front(), o.bench).model());
+  if (o.effects.empty()) throw InputError("diagnose --runs: the model carries no candidate effect");
+  for (const auto& id : o.effects) (void)time_series_effect(id);
+  const Evaluator ev{spec, runs, o};
+  const std::vector<std::size_t> every = all_runs(runs.size());
+
+  // Nominal model: residuals and the signatures of every candidate.
+  std::vector<RunData> data;
+  for (std::size_t k = 0; k < runs.size(); ++k) data.push_back(ev.run(k, {}, {}, o.effects, nullptr, false));
+  TimeSeriesReport rep;
+  rep.runs = static_cast<int>(runs.size());
+  rep.sigma_K = o.sigma_K;
+  const LinearFit f0 = fit(data, {}, every);
+  rep.samples = static_cast<int>(f0.n);
+  rep.rms_before_K = std::sqrt(f0.chi2 / static_cast<double>(f0.n)) * o.sigma_K;
+  {
+    const Stack s = stack(data, {}, every);
+    rep.mean_before_K = s.r.mean() * o.sigma_K;
+  }
+  rep.rho1_before = f0.rho1;
+  rep.cv_rms_before_K = cv_rms(data, {}) * o.sigma_K;
+
+  screen(data, o, f0, every, rep);
+  group_confounded(data, o, every, rep);
+  Selection s = select_forward(data, o, f0, rep.cv_rms_before_K, every);
+  refit_selected(ev, runs.size(), o, every, s, rep);
+  rep.accepted = s.acc;
+  rep.heat_transfer_only = refit_heat_transfer_only(spec, runs, ev, o, f0, rep.rms_before_K, every);
+  // Unexplained: still outside the noise band after the selection.
+  {
+    const double band = o.sigma_K * std::sqrt(1.0 + 2.33 * std::sqrt(2.0 / std::max(1.0, s.f_cur.n_eff)));
+    rep.noise_floor_rms_K = band;
+    rep.unexplained = rep.rms_after_K > band;
+  }
+
+  rep.text = report_text(rep, o, f0, runs.size());
   return rep;
 }
 
